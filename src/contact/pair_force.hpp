@@ -52,8 +52,8 @@ inline ContactForce contact_force_of(const PairParams& p, const ContactGeometry&
   // Dashpots: 2 beta_c sqrt(m* k) times the rate (A.19, A.26, READING-NOTES 3).
   const double damping = 2.0 * p.damping_ratio;
   const double normal_stiffness = 2.0 * p.effective_modulus * a;  // A.8
-  const double normal_total =
-      nr.force + damping * std::sqrt(g.effective_mass * normal_stiffness) * approach_rate;
+  const double normal_dashpot = damping * std::sqrt(g.effective_mass * normal_stiffness);
+  const double normal_total = nr.force + normal_dashpot * approach_rate;
 
   Vec3 tangential;
   if constexpr (TL != TangentialLaw::none) {
@@ -64,11 +64,12 @@ inline ContactForce contact_force_of(const PairParams& p, const ContactGeometry&
       elastic = mindlin_deresiewicz(n, displacement, nr.force, normal_increment, p.friction, stiffness, h);
     else
       elastic = mindlin_no_slip(n, displacement, stiffness, h);
-    const Vec3 dashpot = damping * std::sqrt(g.effective_mass * stiffness) * slip_rate;
+    // sqrt(m* k_t) = sqrt(m* k_n) sqrt(k_t / k_n)
+    const Vec3 dashpot = (normal_dashpot * p.stiffness_ratio_sqrt) * slip_rate;
     tangential = elastic + dashpot;
-    const double limit = p.friction * std::fabs(nr.force), mag = norm(tangential);
-    if (mag > limit) {
-      tangential = (limit / mag) * tangential;
+    const double limit = p.friction * std::fabs(nr.force), mag2 = dot(tangential, tangential);
+    if (mag2 > limit * limit) {
+      tangential = (limit / std::sqrt(mag2)) * tangential;
       if constexpr (TL == TangentialLaw::mindlin_no_slip) {
         // Keep the spring at the sliding force less the dashpot (as LIGGGHTS does).
         const Vec3 spring = tangential - dashpot;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/fast_math.hpp"
 #include "core/vec3.hpp"
 #include "state/contact_history.hpp"
 
@@ -15,7 +16,7 @@ namespace drumdem {
 // Returns the new T and sets theta_out (for the stiffness of the
 // perpendicular part). May set flip=true: the unloading passed -T_1, the
 // contact now loads the other way, and the caller reverses the direction.
-inline double md_scalar_update(double T, double d, double normal_force, double normal_increment,
+[[gnu::always_inline]] inline double md_scalar_update(double T, double d, double normal_force, double normal_increment,
                                double friction, double stiffness, ContactHistory& h, double& theta_out,
                                bool& flip) {
   flip = false;
@@ -48,7 +49,7 @@ inline double md_scalar_update(double T, double d, double normal_force, double n
     else if (h.path == 1) arg = 1.0 - ((h.turn_unload - T) + 2.0 * mu_dn) / (2.0 * mu_n);
     else arg = 1.0 - ((T - h.turn_reload) + 2.0 * mu_dn) / (2.0 * mu_n);
     // theta <= 1: a partly slipping contact is never stiffer than a stuck one (8 G* a).
-    theta = arg > 0.0 ? std::min(std::cbrt(arg), 1.0) : 0.0;
+    theta = arg >= 1.0 ? 1.0 : arg > 0.0 ? cube_root(arg) : 0.0;
   }
   const double sign_k = h.path == 1 ? -1.0 : 1.0;  // (-1)^k
   T += stiffness * theta * d + sign_k * mu_dn * (1.0 - theta);
@@ -62,19 +63,20 @@ inline double md_scalar_update(double T, double d, double normal_force, double n
 }
 
 // Rotate a stored in-plane vector into the current contact plane, keeping its
-// magnitude (READING-NOTES 4).
+// magnitude (READING-NOTES 4): drop the normal component, restore the length.
 inline Vec3 rotate_into_plane(Vec3 v, Vec3 n) {
   const double m2 = dot(v, v);
   if (m2 == 0.0) return v;
-  Vec3 p = v - dot(v, n) * n;
-  const double p2 = dot(p, p);
-  return p2 > 0.0 ? std::sqrt(m2 / p2) * p : Vec3{};
+  const double vn = dot(v, n);
+  const double x = vn * vn / m2;  // share of |v|^2 along n
+  if (!(x < 1.0)) return {};      // v along n: no in-plane direction left
+  return length_restore(x) * (v - vn * n);
 }
 
 // Mindlin-Deresiewicz, vectorial (READING-NOTES 4). displacement is the
 // tangential displacement increment of body 1 relative to body 2 this step;
 // the result is the elastic tangential force on body 2 (stored in h).
-inline Vec3 mindlin_deresiewicz(Vec3 n, Vec3 displacement, double normal_force, double normal_increment,
+[[gnu::always_inline]] inline Vec3 mindlin_deresiewicz(Vec3 n, Vec3 displacement, double normal_force, double normal_increment,
                                 double friction, double stiffness, ContactHistory& h) {
   Vec3 T = rotate_into_plane({h.tangential[0], h.tangential[1], h.tangential[2]}, n);
   Vec3 u = rotate_into_plane({h.direction[0], h.direction[1], h.direction[2]}, n);
@@ -97,16 +99,17 @@ inline Vec3 mindlin_deresiewicz(Vec3 n, Vec3 displacement, double normal_force, 
   if (flip) { u = -u; Ts = -Ts; }
   Tp += stiffness * theta * dp;
   T = Ts * u + Tp;
-  const double limit = friction * normal_force, mag = norm(T);
-  h.sliding = mag > limit;
-  if (h.sliding) {
-    T = (mag > 0.0 ? limit / mag : 0.0) * T;
-    Ts = dot(T, u);
-    Tp = T - Ts * u;
+  const double limit = friction * normal_force, mag2 = dot(T, T);
+  h.sliding = mag2 > limit * limit;
+  if (h.sliding) {  // T = Ts u + Tp scales as a whole
+    const double s = mag2 > 0.0 ? limit / std::sqrt(mag2) : 0.0;
+    T = s * T;
+    Ts *= s;
+    Tp = s * Tp;
   }
   // The force turned away from u by more than 45 degrees: re-base the scheme
   // on the force direction and continue on the virgin curve from |T|.
-  if (dot(Tp, Tp) > Ts * Ts && mag > 0.0) {
+  if (dot(Tp, Tp) > Ts * Ts && mag2 > 0.0) {
     u = (1.0 / norm(T)) * T;
     h.path = 0;
   }

@@ -11,6 +11,7 @@
 
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
+#include "neighbor/verlet.hpp"
 
 namespace drumdem {
 namespace {
@@ -110,16 +111,6 @@ class Reader {
   std::unique_ptr<std::FILE, Close> f_;
   uint64_t size_ = 0, offset_ = 0, hash_ = fnv1a_offset;
 };
-
-// The reverse index of neighbor/verlet.cpp: for each particle, the slots where it is the partner.
-void rebuild_reverse_index(PairList& L, size_t n) {
-  L.reverse_start.assign(n + 1, 0);
-  for (int32_t j : L.partner) ++L.reverse_start[j + 1];
-  for (size_t i = 0; i < n; ++i) L.reverse_start[i + 1] += L.reverse_start[i];
-  L.reverse_slot.resize(L.partner.size());
-  std::vector<int64_t> cursor(L.reverse_start.begin(), L.reverse_start.end() - 1);
-  for (size_t s = 0; s < L.partner.size(); ++s) L.reverse_slot[cursor[L.partner[s]]++] = static_cast<int64_t>(s);
-}
 
 // Sizes and indices agree with the header; returns a reason or "" if fine.
 std::string inconsistency(const State& s, const Header& h) {
@@ -231,7 +222,7 @@ void read_checkpoint(const std::filesystem::path& path, State& out) {
   r.finish();
   if (const std::string why = inconsistency(s, h); !why.empty())
     r.fail(fmt::format("inconsistent checkpoint: {}", why));
-  if (!s.pairs.start.empty()) rebuild_reverse_index(s.pairs, h.particles);
+  if (!s.pairs.start.empty()) refresh_pair_index(s.pairs, h.particles);  // reverse index and flags
   out = std::move(s);
 }
 

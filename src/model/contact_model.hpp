@@ -41,6 +41,10 @@ struct PairParams {
   // beta_c = sqrt(5/6) * (-ln e)/sqrt(ln^2 e + pi^2) (Tsuji et al. 1992; the
   // LIGGGHTS/EDEM Hertz-Mindlin damping).
   double damping_ratio = 0.0;
+  // Derived by make_pair_params(): sqrt(k_t / k_n) = sqrt(8 G* a / (2 E* a)) =
+  // sqrt(4 G* / E*), so the tangential dashpot sqrt(m* k_t) follows from the
+  // normal one without a second square root per contact.
+  double stiffness_ratio_sqrt = 0.0;
 };
 
 double damping_ratio_from_restitution(double restitution);

@@ -37,6 +37,7 @@ PairParams make_pair_params(const Material& a, const Material& b, NormalLaw norm
   p.friction = friction;
   p.damping_ratio = damping_ratio;
   p.yield_pressure = yield_pressure;
+  p.stiffness_ratio_sqrt = std::sqrt(4.0 * p.effective_shear_modulus / p.effective_modulus);
   return p;
 }
 

@@ -81,8 +81,8 @@ inline ForceTorque pair_contacts_of(const Model& model, const PeriodicImage& ima
       }
       continue;
     }
-    const double d = std::sqrt(d2);
-    const Vec3 nrm{dx / d, dy / d, dz / d};
+    const double d = std::sqrt(d2), inv_d = 1.0 / d;
+    const Vec3 nrm{dx * inv_d, dy * inv_d, dz * inv_d};
     ContactGeometry geo;
     geo.normal = nrm;
     geo.overlap = rsum - d;
