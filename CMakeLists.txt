@@ -7,7 +7,12 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
-set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=x86-64-v2 -fno-math-errno -DNDEBUG")
+# The instruction set the release build targets. x86-64-v3 (AVX2 and FMA:
+# Intel Haswell, AMD Zen and later) was 3 % faster in the step loop than
+# v2, the default, which also runs on older and low-end CPUs; "native" tunes
+# for the build machine.
+set(DRUMDEM_ARCH "x86-64-v2" CACHE STRING "Target for -march in release builds")
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=${DRUMDEM_ARCH} -fno-math-errno -DNDEBUG")
 
 option(DRUMDEM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(DRUMDEM_SANITIZE)

@@ -46,8 +46,33 @@ inline void wall_contact(const Model& model, const PlaneWall& w, const Particles
 // Particles per block of the per-particle pass (gather, walls, motion): the
 // block's arrays stay in L1/L2 from one sub-phase to the next.
 constexpr int64_t kBlock = 256;
-// Particles per dynamically scheduled chunk of the pair loop.
-constexpr int64_t kPairChunk = 128;
+// Work of a particle in the pair loop, in list slots: its own slots plus this
+// much for the particle itself (its loads, sums and the per-particle pass).
+constexpr int64_t kParticleWeight = 2;
+
+// Thread t's particles [first, last): contiguous ranges of equal work
+// (slots + kParticleWeight per particle). Both loops of the step use the
+// same ranges, so a thread sums the pair forces it wrote itself (its own
+// cache) except near its range's ends, and a slot's history stays with one
+// core from step to step. The sums do not depend on the split.
+struct ParticleRange {
+  int64_t first, last;
+};
+ParticleRange thread_range(const PairList& L, int64_t n, int t, int nt) {
+  const auto work = [&](int64_t i) { return L.start[i] + kParticleWeight * i; };
+  const auto boundary = [&](int k) {
+    if (k == 0) return int64_t{0};
+    if (k == nt) return n;
+    const int64_t target = work(n) * k / nt;
+    int64_t lo = 0, hi = n;  // first i with work(i) >= target
+    while (lo < hi) {
+      const int64_t mid = (lo + hi) / 2;
+      if (work(mid) < target) lo = mid + 1; else hi = mid;
+    }
+    return lo;
+  };
+  return {boundary(t), boundary(t + 1)};
+}
 // A fresh state at least this large is reordered along the cell grid by
 // prepare(): below it the arrays fit in cache and the order is kept.
 constexpr size_t kSortThreshold = 1024;
@@ -171,31 +196,28 @@ void advance(const Model& model, State& s, int64_t steps) {
     double max_move2 = 0.0;
     int64_t bad = n;  // first particle whose update is not finite or jumps too far
 
-    const int64_t blocks = (n + kBlock - 1) / kBlock;
     double t_pairs_done = t1, t_gather = 0.0, t_walls = 0.0;
 
-#pragma omp parallel
+#pragma omp parallel reduction(max : max_move2) reduction(min : bad)
     {
+      const ParticleRange range = thread_range(L, n, omp_get_thread_num(), omp_get_num_threads());
       // Pair forces: each slot's force to the slot, each particle's sum over
-      // its own slots to its accumulators (no races; dynamic for balance).
-#pragma omp for schedule(dynamic, kPairChunk)
-      for (int64_t i = 0; i < n; ++i) {
+      // its own slots to its accumulators (no races).
+      for (int64_t i = range.first; i < range.last; ++i) {
         const ForceTorque own = pair_contacts_of(model, image, dt, p, L, i);
         p.fx[i] = own.force.x; p.fy[i] = own.force.y; p.fz[i] = own.force.z;
         p.tx[i] = own.moment.x; p.ty[i] = own.moment.y; p.tz[i] = own.moment.z;
       }
+#pragma omp barrier
 #pragma omp master
       t_pairs_done = omp_get_wtime();
       // Per-particle pass, block by block: (a) the slots where i is the
       // partner, in slot order (the same sum for any thread count), (b) walls
       // and drum, (c) the motion update (A.34, A.36-A.38). Each touches only
-      // particle i's values, so a block runs all three without waiting; blocks
-      // are handed out dynamically, so a thread the OS holds back (a shared
-      // machine) does not hold up the others.
+      // particle i's values, so a block runs all three without waiting.
       double my_gather = 0.0, my_walls = 0.0;
-#pragma omp for schedule(dynamic, 1) reduction(max : max_move2) reduction(min : bad)
-      for (int64_t b = 0; b < blocks; ++b) {
-        const int64_t lo = b * kBlock, hi = std::min(n, lo + kBlock);
+      for (int64_t lo = range.first; lo < range.last; lo += kBlock) {
+        const int64_t hi = std::min(range.last, lo + kBlock);
         const double ta = omp_get_wtime();
         for (int64_t i = lo; i < hi; ++i) {
           Vec3 f = p.force(i), m = p.torque(i);
