@@ -11,6 +11,7 @@ add_executable(drumdem_physics_tests
   ${CMAKE_CURRENT_LIST_DIR}/sim/test_newton_third_and_2d.cpp
   ${CMAKE_CURRENT_LIST_DIR}/model/test_critical_time_step.cpp
   ${CMAKE_CURRENT_LIST_DIR}/core/test_fast_math.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/contact/test_lanes.cpp
 )
 target_include_directories(drumdem_physics_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR})
 target_link_libraries(drumdem_physics_tests PRIVATE drumdem_sim GTest::gtest_main)

@@ -28,12 +28,15 @@ struct ContactForce {
   double contact_radius = 0.0;  // a, m
 };
 
-template <NormalLaw NL, TangentialLaw TL>
-inline ContactForce contact_force_of(const PairParams& p, const ContactGeometry& g, double dt, ContactHistory& h) {
-  if (g.overlap <= 0.0) {
-    h = ContactHistory{};
-    return {};
-  }
+// The normal law's step: elastic normal force and contact radius, with the
+// normal force and its increment kept in the history. Requires overlap > 0.
+struct NormalStep {
+  double force;           // elastic normal force N, N
+  double increment;       // N minus its value at the last step, N
+  double contact_radius;  // a, m
+};
+template <NormalLaw NL>
+inline NormalStep normal_step(const PairParams& p, const ContactGeometry& g, ContactHistory& h) {
   NormalResult nr;
   if constexpr (NL == NormalLaw::hertz) {
     nr = hertz_normal(p.effective_modulus, g.effective_radius, g.overlap);
@@ -42,41 +45,134 @@ inline ContactForce contact_force_of(const PairParams& p, const ContactGeometry&
   } else {
     nr = thornton_normal(p, g.effective_radius, g.overlap, h);
   }
-  const double normal_increment = nr.force - h.normal_force;
+  const double increment = nr.force - h.normal_force;
   h.normal_force = nr.force;
+  return {nr.force, increment, nr.contact_radius};
+}
 
+// Dashpots, Mindlin-Deresiewicz and the Coulomb cap of one contact (D =
+// double) or two (D = Lanes), after the normal step. Dashpots are
+// 2 beta_c sqrt(m* k) times the rate (A.19, A.26, READING-NOTES 3). Sets the
+// total force on body 1, the total tangential force on body 2 and the total
+// normal force.
+template <class D>
+[[gnu::always_inline]] inline void md_contact(V3<D> n, V3<D> relative_velocity, D effective_mass, D normal_force,
+                                              D normal_increment, D contact_radius, D modulus, D shear_modulus,
+                                              D friction, D damping_ratio, D stiffness_ratio_sqrt, double dt,
+                                              MdState<D>& h, V3<D>& force, V3<D>& tangential, D& normal_total) {
+  const D approach_rate = dot(relative_velocity, n);  // > 0 approaching (READING-NOTES 2)
+  const V3<D> slip_rate = relative_velocity - approach_rate * n;
+  const D damping = 2.0 * damping_ratio;
+  const D normal_stiffness = 2.0 * modulus * contact_radius;  // A.8
+  const D normal_dashpot = damping * lane_sqrt(effective_mass * normal_stiffness);
+  normal_total = normal_force + normal_dashpot * approach_rate;
+  const D stiffness = 8.0 * shear_modulus * contact_radius;  // Mindlin k_t = 8 G* a
+  const V3<D> elastic =
+      mindlin_deresiewicz(n, lanes_of<D>(dt) * slip_rate, normal_force, normal_increment, friction, stiffness, h);
+  // sqrt(m* k_t) = sqrt(m* k_n) sqrt(k_t / k_n)
+  const V3<D> dashpot = (normal_dashpot * stiffness_ratio_sqrt) * slip_rate;
+  tangential = elastic + dashpot;
+  const D limit = friction * lane_abs(normal_force), mag2 = dot(tangential, tangential);
+  const auto over = mag2 > limit * limit;
+  if (any_of(over))
+    tangential = select(over, limit / lane_sqrt(select(over, mag2, lanes_of<D>(1.0))), lanes_of<D>(1.0)) * tangential;
+  force = (-normal_total) * n - tangential;
+}
+
+// One Mindlin-Deresiewicz contact after its normal step, as the pair loop
+// queues it to evaluate two at a time.
+struct MdContact {
+  const PairParams* params;
+  ContactHistory* history;
+  Vec3 normal, relative_velocity;
+  double effective_mass;
+  NormalStep normal_step;
+};
+
+inline ContactForce md_contact_force(const MdContact& c, double dt) {
+  const PairParams& p = *c.params;
+  MdState<double> md = md_state(*c.history);
+  V3<double> force, tangential;
+  double normal_total;
+  md_contact<double>({c.normal.x, c.normal.y, c.normal.z},
+                     {c.relative_velocity.x, c.relative_velocity.y, c.relative_velocity.z}, c.effective_mass,
+                     c.normal_step.force, c.normal_step.increment, c.normal_step.contact_radius, p.effective_modulus,
+                     p.effective_shear_modulus, p.friction, p.damping_ratio, p.stiffness_ratio_sqrt, dt, md, force,
+                     tangential, normal_total);
+  store(md, *c.history);
+  return {{force.x, force.y, force.z}, {tangential.x, tangential.y, tangential.z}, normal_total,
+          c.normal_step.contact_radius};
+}
+
+// Two at once, one per lane: the same bits as md_contact_force() on each.
+inline void md_contact_forces(const MdContact& a, const MdContact& b, double dt, ContactForce& ra, ContactForce& rb) {
+  const auto lanes = [](double x, double y) { return Lanes{x, y}; };
+  const auto v3 = [&](Vec3 x, Vec3 y) { return V3<Lanes>{lanes(x.x, y.x), lanes(x.y, y.y), lanes(x.z, y.z)}; };
+  const PairParams &pa = *a.params, &pb = *b.params;
+  const ContactHistory &ha = *a.history, &hb = *b.history;
+  MdState<Lanes> md{v3({ha.tangential[0], ha.tangential[1], ha.tangential[2]},
+                       {hb.tangential[0], hb.tangential[1], hb.tangential[2]}),
+                    v3({ha.direction[0], ha.direction[1], ha.direction[2]},
+                       {hb.direction[0], hb.direction[1], hb.direction[2]}),
+                    lanes(ha.turn_unload, hb.turn_unload), lanes(ha.turn_reload, hb.turn_reload),
+                    lanes(ha.path, hb.path), lanes(ha.sliding, hb.sliding)};
+  V3<Lanes> force, tangential;
+  Lanes normal_total;
+  md_contact<Lanes>(v3(a.normal, b.normal), v3(a.relative_velocity, b.relative_velocity),
+                    lanes(a.effective_mass, b.effective_mass), lanes(a.normal_step.force, b.normal_step.force),
+                    lanes(a.normal_step.increment, b.normal_step.increment),
+                    lanes(a.normal_step.contact_radius, b.normal_step.contact_radius),
+                    lanes(pa.effective_modulus, pb.effective_modulus),
+                    lanes(pa.effective_shear_modulus, pb.effective_shear_modulus), lanes(pa.friction, pb.friction),
+                    lanes(pa.damping_ratio, pb.damping_ratio), lanes(pa.stiffness_ratio_sqrt, pb.stiffness_ratio_sqrt),
+                    dt, md, force, tangential, normal_total);
+  const auto put = [&](int k, ContactHistory& h, ContactForce& r, double contact_radius) {
+    h.tangential[0] = md.T.x[k]; h.tangential[1] = md.T.y[k]; h.tangential[2] = md.T.z[k];
+    h.direction[0] = md.u.x[k]; h.direction[1] = md.u.y[k]; h.direction[2] = md.u.z[k];
+    h.turn_unload = md.turn_unload[k];
+    h.turn_reload = md.turn_reload[k];
+    h.path = static_cast<int32_t>(md.path[k]);
+    h.sliding = static_cast<int32_t>(md.sliding[k]);
+    r = {{force.x[k], force.y[k], force.z[k]}, {tangential.x[k], tangential.y[k], tangential.z[k]}, normal_total[k],
+         contact_radius};
+  };
+  put(0, *a.history, ra, a.normal_step.contact_radius);
+  put(1, *b.history, rb, b.normal_step.contact_radius);
+}
+
+template <NormalLaw NL, TangentialLaw TL>
+inline ContactForce contact_force_of(const PairParams& p, const ContactGeometry& g, double dt, ContactHistory& h) {
+  if (g.overlap <= 0.0) {
+    h = ContactHistory{};
+    return {};
+  }
+  const NormalStep ns = normal_step<NL>(p, g, h);
   const Vec3 n = g.normal;
+  const double a = ns.contact_radius;
+  if constexpr (TL == TangentialLaw::mindlin_deresiewicz)
+    return md_contact_force({&p, &h, n, g.relative_velocity, g.effective_mass, ns}, dt);
   const double approach_rate = dot(g.relative_velocity, n);  // > 0 approaching (READING-NOTES 2)
   const Vec3 slip_rate = g.relative_velocity - approach_rate * n;
-  const double a = nr.contact_radius;
   // Dashpots: 2 beta_c sqrt(m* k) times the rate (A.19, A.26, READING-NOTES 3).
   const double damping = 2.0 * p.damping_ratio;
   const double normal_stiffness = 2.0 * p.effective_modulus * a;  // A.8
   const double normal_dashpot = damping * std::sqrt(g.effective_mass * normal_stiffness);
-  const double normal_total = nr.force + normal_dashpot * approach_rate;
+  const double normal_total = ns.force + normal_dashpot * approach_rate;
 
   Vec3 tangential;
-  if constexpr (TL != TangentialLaw::none) {
+  if constexpr (TL == TangentialLaw::mindlin_no_slip) {
     const double stiffness = 8.0 * p.effective_shear_modulus * a;  // Mindlin k_t = 8 G* a
-    const Vec3 displacement = dt * slip_rate;
-    Vec3 elastic;
-    if constexpr (TL == TangentialLaw::mindlin_deresiewicz)
-      elastic = mindlin_deresiewicz(n, displacement, nr.force, normal_increment, p.friction, stiffness, h);
-    else
-      elastic = mindlin_no_slip(n, displacement, stiffness, h);
-    // sqrt(m* k_t) = sqrt(m* k_n) sqrt(k_t / k_n)
-    const Vec3 dashpot = (normal_dashpot * p.stiffness_ratio_sqrt) * slip_rate;
+    const Vec3 elastic = mindlin_no_slip(n, dt * slip_rate, stiffness, h);
+    const Vec3 dashpot = (normal_dashpot * p.stiffness_ratio_sqrt) * slip_rate;  // sqrt(m* k_t)
     tangential = elastic + dashpot;
-    const double limit = p.friction * std::fabs(nr.force), mag2 = dot(tangential, tangential);
+    const double limit = p.friction * std::fabs(ns.force), mag2 = dot(tangential, tangential);
     if (mag2 > limit * limit) {
       tangential = (limit / std::sqrt(mag2)) * tangential;
-      if constexpr (TL == TangentialLaw::mindlin_no_slip) {
-        // Keep the spring at the sliding force less the dashpot (as LIGGGHTS does).
-        const Vec3 spring = tangential - dashpot;
-        h.tangential[0] = spring.x; h.tangential[1] = spring.y; h.tangential[2] = spring.z;
-        h.sliding = 1;
-      }
-    } else if constexpr (TL == TangentialLaw::mindlin_no_slip) {
+      // Keep the spring at the sliding force less the dashpot (as LIGGGHTS does).
+      const Vec3 spring = tangential - dashpot;
+      h.tangential[0] = spring.x; h.tangential[1] = spring.y; h.tangential[2] = spring.z;
+      h.sliding = 1;
+    } else {
       h.sliding = 0;
     }
   }

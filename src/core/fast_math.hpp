@@ -10,8 +10,11 @@ namespace drumdem {
 // an exponent-thirds first guess (about 3 % off), then two Halley steps
 // (cubic convergence: 3e-5, then below 1e-14). The MD slip factor theta needs
 // no more, and two steps are a short dependency chain.
+// The guess divides only the high word (sign, exponent, 20 mantissa bits),
+// which is as good and is one 32x32-bit multiply in two lanes (lanes.hpp).
 inline double cube_root(double x) {
-  double y = std::bit_cast<double>(std::bit_cast<uint64_t>(x) / 3 + 0x2A9F7893782DA1CEull);
+  const uint32_t high = static_cast<uint32_t>(std::bit_cast<uint64_t>(x) >> 32);
+  double y = std::bit_cast<double>(static_cast<uint64_t>(high / 3 + 0x2A9F7893u) << 32);
   double y3 = y * y * y;
   y *= (y3 + 2.0 * x) / (2.0 * y3 + x);
   y3 = y * y * y;

@@ -77,51 +77,78 @@ ParticleRange thread_range(const PairList& L, int64_t n, int t, int nt) {
 // prepare(): below it the arrays fit in cache and the order is kept.
 constexpr size_t kSortThreshold = 1024;
 
-// The pair contacts of particle i: every slot (i, j) of its half list, in
-// slot order. A slot whose pair touches gets its force in output[slot] and
-// active = 1; one that does not is skipped after the distance test (history
-// and output are zeroed once, when the pair separates). Writes the sum of
-// i's own slot forces and moments, in slot order (the gather adds the slots
-// where i is the partner).
-struct ForceTorque {
-  Vec3 force, moment;
-};
-inline ForceTorque pair_contacts_of(const Model& model, const PeriodicImage& image, double dt, const Particles& p,
-                                    PairList& L, int64_t i) {
-  // Local sums (not through references): they stay in registers across the
-  // kernel calls, which write contact history through a pointer.
-  Vec3 f, t;
-  const double xi = p.x[i], yi = p.y[i], zi = p.z[i], ri = p.radius[i], mass_i = p.mass[i];
-  const Vec3 vi = p.velocity(i), wi = p.spin(i);
-  const int32_t mi = p.material[i];
-  for (int64_t sl = L.start[i]; sl < L.start[i + 1]; ++sl) {
-    const int32_t j = L.partner[sl];
-    const double dx = image.fold(0, p.x[j] - xi), dy = image.fold(1, p.y[j] - yi), dz = image.fold(2, p.z[j] - zi);
-    const double d2 = dx * dx + dy * dy + dz * dz, rj = p.radius[j], rsum = ri + rj;
-    if (d2 >= rsum * rsum) {
-      if (L.active[sl]) {
-        L.history[sl] = ContactHistory{};
-        L.output[sl] = PairOutput{};
-        L.active[sl] = 0;
+// The pair contacts of particles [lo, hi): every slot (i, j) of their half
+// lists, in slot order. A slot whose pair touches gets its force in
+// output[slot] and active = 1; one that does not is skipped after the
+// distance test (history and output are zeroed once, when the pair
+// separates). Mindlin-Deresiewicz contacts are queued and evaluated two at
+// a time (contact/pair_force.hpp); the others at once. Then each particle's
+// sum over its own slots, in slot order, goes to its force and torque
+// accumulators (the gather adds the slots where it is the partner).
+void pair_contacts(const Model& model, const PeriodicImage& image, double dt, Particles& p, PairList& L,
+                   int64_t lo, int64_t hi) {
+  MdContact queued{};
+  int64_t queued_slot = -1;
+  const auto put = [&](int64_t sl, Vec3 nrm, const ContactForce& cf) {
+    L.output[sl] = PairOutput{cf.force, -cross(nrm, cf.tangential)};
+  };
+  for (int64_t i = lo; i < hi; ++i) {
+    const double xi = p.x[i], yi = p.y[i], zi = p.z[i], ri = p.radius[i], mass_i = p.mass[i];
+    const Vec3 vi = p.velocity(i), wi = p.spin(i);
+    const int32_t mi = p.material[i];
+    for (int64_t sl = L.start[i]; sl < L.start[i + 1]; ++sl) {
+      const int32_t j = L.partner[sl];
+      const double dx = image.fold(0, p.x[j] - xi), dy = image.fold(1, p.y[j] - yi), dz = image.fold(2, p.z[j] - zi);
+      const double d2 = dx * dx + dy * dy + dz * dz, rj = p.radius[j], rsum = ri + rj;
+      if (d2 >= rsum * rsum) {
+        if (L.active[sl]) {
+          L.history[sl] = ContactHistory{};
+          L.output[sl] = PairOutput{};
+          L.active[sl] = 0;
+        }
+        continue;
       }
-      continue;
+      L.active[sl] = 1;
+      const double d = std::sqrt(d2), inv_d = 1.0 / d;
+      const Vec3 nrm{dx * inv_d, dy * inv_d, dz * inv_d};
+      ContactGeometry geo;
+      geo.normal = nrm;
+      geo.overlap = rsum - d;
+      geo.relative_velocity = vi - p.velocity(j) + cross(ri * wi + rj * p.spin(j), nrm);
+      geo.effective_radius = ri * rj / rsum;
+      geo.effective_mass = mass_i * p.mass[j] / (mass_i + p.mass[j]);
+      const PairParams& pp = model.pair(mi, p.material[j]);
+      ContactHistory& h = L.history[sl];
+      if (pp.tangential != TangentialLaw::mindlin_deresiewicz || !(geo.overlap > 0.0)) {
+        put(sl, nrm, contact_force(pp, geo, dt, h));
+        continue;
+      }
+      const NormalStep ns = pp.normal == NormalLaw::hertz ? normal_step<NormalLaw::hertz>(pp, geo, h)
+                                                          : normal_step<NormalLaw::thornton>(pp, geo, h);
+      const MdContact c{&pp, &h, nrm, geo.relative_velocity, geo.effective_mass, ns};
+      if (queued_slot < 0) {
+        queued = c;
+        queued_slot = sl;
+      } else {
+        ContactForce first, second;
+        md_contact_forces(queued, c, dt, first, second);
+        put(queued_slot, queued.normal, first);
+        put(sl, nrm, second);
+        queued_slot = -1;
+      }
     }
-    const double d = std::sqrt(d2), inv_d = 1.0 / d;
-    const Vec3 nrm{dx * inv_d, dy * inv_d, dz * inv_d};
-    ContactGeometry geo;
-    geo.normal = nrm;
-    geo.overlap = rsum - d;
-    geo.relative_velocity = vi - p.velocity(j) + cross(ri * wi + rj * p.spin(j), nrm);
-    geo.effective_radius = ri * rj / rsum;
-    geo.effective_mass = mass_i * p.mass[j] / (mass_i + p.mass[j]);
-    const ContactForce cf = contact_force(model.pair(mi, p.material[j]), geo, dt, L.history[sl]);
-    const PairOutput o{cf.force, -cross(nrm, cf.tangential)};
-    L.output[sl] = o;
-    L.active[sl] = 1;
-    f += o.force;
-    t += o.moment;
   }
-  return {f, t};
+  if (queued_slot >= 0) put(queued_slot, queued.normal, md_contact_force(queued, dt));
+  for (int64_t i = lo; i < hi; ++i) {
+    Vec3 f, t;
+    for (int64_t sl = L.start[i]; sl < L.start[i + 1]; ++sl) {
+      const PairOutput& o = L.output[sl];  // zero for a pair apart
+      f += o.force;
+      t += o.moment;
+    }
+    p.fx[i] = f.x; p.fy[i] = f.y; p.fz[i] = f.z;
+    p.tx[i] = t.x; p.ty[i] = t.y; p.tz[i] = t.z;
+  }
 }
 
 // The wall flags from the wall history (after a restore or a resize).
@@ -203,11 +230,8 @@ void advance(const Model& model, State& s, int64_t steps) {
       const ParticleRange range = thread_range(L, n, omp_get_thread_num(), omp_get_num_threads());
       // Pair forces: each slot's force to the slot, each particle's sum over
       // its own slots to its accumulators (no races).
-      for (int64_t i = range.first; i < range.last; ++i) {
-        const ForceTorque own = pair_contacts_of(model, image, dt, p, L, i);
-        p.fx[i] = own.force.x; p.fy[i] = own.force.y; p.fz[i] = own.force.z;
-        p.tx[i] = own.moment.x; p.ty[i] = own.moment.y; p.tz[i] = own.moment.z;
-      }
+      for (int64_t lo = range.first; lo < range.last; lo += kBlock)
+        pair_contacts(model, image, dt, p, L, lo, std::min(range.last, lo + kBlock));
 #pragma omp barrier
 #pragma omp master
       t_pairs_done = omp_get_wtime();

@@ -38,18 +38,13 @@ double cycle_energy(double t_amp) {
          (1.0 - std::pow(1.0 - x, 5.0 / 3.0) - 5.0 * x / 6.0 * (1.0 + std::pow(1.0 - x, 2.0 / 3.0)));
 }
 
-// The scalar scheme driven along one axis; T reported in the fixed frame
-// (the scheme reverses its reference direction when it flips).
+// The scheme driven along one axis of the contact plane (normal z, motion
+// along x), T reported in the fixed frame: the one-direction scheme of A.10-A.12.
 struct ScalarDriver {
   ContactHistory h;
-  double t = 0.0, sense = 1.0;
+  double t = 0.0;
   double move(double dd) {
-    double theta;
-    bool flip;
-    double ts = sense * t;
-    ts = md_scalar_update(ts, sense * dd, kNormal, 0.0, kFriction, kStiffness, h, theta, flip);
-    if (flip) { sense = -sense; ts = -ts; }
-    t = sense * ts;
+    t = mindlin_deresiewicz(Vec3{0, 0, 1}, Vec3{dd, 0, 0}, kNormal, 0.0, kFriction, kStiffness, h).x;
     return t;
   }
 };

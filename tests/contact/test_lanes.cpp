@@ -1,0 +1,91 @@
+// Two contacts evaluated together in two lanes get the same bits as each
+// evaluated alone (core/lanes.hpp, contact/pair_force.hpp).
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <random>
+
+#include "contact/pair_force.hpp"
+#include "model/model.hpp"
+
+namespace drumdem {
+namespace {
+
+bool same_bits(const ContactHistory& a, const ContactHistory& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool same_bits(const ContactForce& a, const ContactForce& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+TEST(Lanes, CubeRootSameBitsAsScalar) {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> unit(1e-300, 1.0);
+  for (int k = 0; k < 100000; ++k) {
+    const double a = unit(rng), b = std::ldexp(unit(rng), -static_cast<int>(rng() % 600));
+    const Lanes r = cube_root(Lanes{a, b});
+    ASSERT_EQ(r[0], cube_root(a)) << a;
+    ASSERT_EQ(r[1], cube_root(b)) << b;
+  }
+}
+
+// Many contacts driven through loading, unloading, reloading, sliding and
+// reversal by random normal and tangential motion, with two materials:
+// pairs of them evaluated in lanes match one-at-a-time, every step, bit for bit.
+TEST(Lanes, MindlinDeresiewiczPairsSameBitsAsOneAtATime) {
+  const Material glass{"glass", 70e9, 0.25, 2500}, steel{"steel", 210e9, 0.3, 7800};
+  const PairParams params[2] = {
+      make_pair_params(glass, glass, NormalLaw::thornton, TangentialLaw::mindlin_deresiewicz, 0.35, 0.1, 1.2e8),
+      make_pair_params(glass, steel, NormalLaw::hertz, TangentialLaw::mindlin_deresiewicz, 0.8, 0.3, 0.0)};
+  constexpr int kContacts = 64;
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> sym(-1.0, 1.0);
+  ContactHistory alone[kContacts], paired[kContacts];
+  double overlap[kContacts];
+  for (int c = 0; c < kContacts; ++c) overlap[c] = 1e-7 * (1.0 + c % 5);
+  const double dt = 1e-7, radius = 1e-3, mass = 1e-5;
+  int slid = 0, reversed = 0;
+  for (int step = 0; step < 3000; ++step) {
+    MdContact queued[kContacts];
+    ContactHistory* alone_h[kContacts];
+    for (int c = 0; c < kContacts; ++c) {
+      overlap[c] = std::max(1e-9, overlap[c] * (1.0 + 0.05 * sym(rng)));
+      const double tilt = 0.01 * sym(rng);
+      ContactGeometry g;
+      g.normal = {tilt, std::sqrt(1.0 - tilt * tilt), 0.0};
+      g.overlap = overlap[c];
+      // Tangential speeds from stuck to well past sliding, changing sign.
+      const double scale = (c % 4 == 0) ? 5.0 : 0.01;
+      g.relative_velocity = {scale * sym(rng), 0.1 * sym(rng), scale * sym(rng)};
+      g.effective_radius = radius;
+      g.effective_mass = mass;
+      const PairParams& p = params[c % 2];
+      // The same normal step on both copies, then the tangential part.
+      const NormalStep a = p.normal == NormalLaw::hertz ? normal_step<NormalLaw::hertz>(p, g, alone[c])
+                                                        : normal_step<NormalLaw::thornton>(p, g, alone[c]);
+      const NormalStep b = p.normal == NormalLaw::hertz ? normal_step<NormalLaw::hertz>(p, g, paired[c])
+                                                        : normal_step<NormalLaw::thornton>(p, g, paired[c]);
+      ASSERT_EQ(std::memcmp(&a, &b, sizeof a), 0);
+      queued[c] = {&p, &paired[c], g.normal, g.relative_velocity, g.effective_mass, b};
+      alone_h[c] = &alone[c];
+    }
+    for (int c = 0; c < kContacts; c += 2) {
+      ContactForce r0, r1;
+      md_contact_forces(queued[c], queued[c + 1], dt, r0, r1);
+      MdContact s0 = queued[c], s1 = queued[c + 1];
+      s0.history = alone_h[c];
+      s1.history = alone_h[c + 1];
+      const ContactForce e0 = md_contact_force(s0, dt), e1 = md_contact_force(s1, dt);
+      ASSERT_TRUE(same_bits(r0, e0)) << "contact " << c << " step " << step;
+      ASSERT_TRUE(same_bits(r1, e1)) << "contact " << c + 1 << " step " << step;
+      ASSERT_TRUE(same_bits(paired[c], alone[c])) << "contact " << c << " step " << step;
+      ASSERT_TRUE(same_bits(paired[c + 1], alone[c + 1])) << "contact " << c + 1 << " step " << step;
+    }
+    for (int c = 0; c < kContacts; ++c) {
+      slid += alone[c].sliding;
+      reversed += alone[c].path == 1;
+    }
+  }
+  // The drive visited sliding and unloading, not only sticking.
+  EXPECT_GT(slid, 1000);
+  EXPECT_GT(reversed, 1000);
+}
+
+}  // namespace
+}  // namespace drumdem
