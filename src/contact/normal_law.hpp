@@ -34,6 +34,15 @@ inline NormalResult thornton_normal(const PairParams& p, double effective_radius
   const double pi = std::numbers::pi;
   const double s = pi * py / (2.0 * E);
   const double overlap_yield = s * s * R;  // delta_y
+  if (overlap <= overlap_yield && h.max_overlap <= overlap_yield) {
+    // Never yielded: Hertz, loading or not; the maxima follow by selects
+    // (whether this step is past the previous maximum is a coin toss).
+    const NormalResult r = hertz_normal(E, R, overlap);
+    const bool past = overlap >= h.max_overlap;
+    h.max_overlap = past ? overlap : h.max_overlap;
+    h.max_force = past ? r.force : h.max_force;
+    return r;
+  }
   if (overlap >= h.max_overlap) {          // loading (virgin or past the previous maximum)
     NormalResult r;
     if (overlap <= overlap_yield) {
