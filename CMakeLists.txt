@@ -7,12 +7,16 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
-# The instruction set the release build targets. x86-64-v3 (AVX2 and FMA:
-# Intel Haswell, AMD Zen and later) was 3 % faster in the step loop than
-# v2, the default, which also runs on older and low-end CPUs; "native" tunes
-# for the build machine.
-set(DRUMDEM_ARCH "x86-64-v2" CACHE STRING "Target for -march in release builds")
+# The instruction set the release build targets. The contact kernel runs
+# as many contacts at once as the vector registers hold (src/core/lanes.hpp):
+# 8 with AVX-512, 4 with AVX2, 2 with SSE2. "native" (the default, as GROMACS
+# picks its SIMD level for the build host) uses what the building machine
+# has; x86-64-v3 (AVX2) or x86-64-v2 build a binary for other machines.
+set(DRUMDEM_ARCH "native" CACHE STRING "Target for -march in release builds")
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=${DRUMDEM_ARCH} -fno-math-errno -DNDEBUG")
+# No a*b+c contracted into FMAs: a contact then gets the same bits in the
+# kernel's one-contact and lane forms (src/core/lanes.hpp), on any target.
+add_compile_options(-ffp-contract=off)
 
 option(DRUMDEM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(DRUMDEM_SANITIZE)

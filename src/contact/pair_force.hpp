@@ -104,40 +104,37 @@ inline ContactForce md_contact_force(const MdContact& c, double dt) {
           c.normal_step.contact_radius};
 }
 
-// Two at once, one per lane: the same bits as md_contact_force() on each.
-inline void md_contact_forces(const MdContact& a, const MdContact& b, double dt, ContactForce& ra, ContactForce& rb) {
-  const auto lanes = [](double x, double y) { return Lanes{x, y}; };
-  const auto v3 = [&](Vec3 x, Vec3 y) { return V3<Lanes>{lanes(x.x, y.x), lanes(x.y, y.y), lanes(x.z, y.z)}; };
-  const PairParams &pa = *a.params, &pb = *b.params;
-  const ContactHistory &ha = *a.history, &hb = *b.history;
-  MdState<Lanes> md{v3({ha.tangential[0], ha.tangential[1], ha.tangential[2]},
-                       {hb.tangential[0], hb.tangential[1], hb.tangential[2]}),
-                    v3({ha.direction[0], ha.direction[1], ha.direction[2]},
-                       {hb.direction[0], hb.direction[1], hb.direction[2]}),
-                    lanes(ha.turn_unload, hb.turn_unload), lanes(ha.turn_reload, hb.turn_reload),
-                    lanes(ha.path, hb.path), lanes(ha.sliding, hb.sliding)};
+// kLanes at once, one per lane: the same bits as md_contact_force() on each.
+inline void md_contact_forces(const MdContact* const* c, double dt, ContactForce* r) {
+  Lanes v[26];  // the inputs, lane k from contact k
+  for (int k = 0; k < kLanes; ++k) {
+    const MdContact& x = *c[k];
+    const PairParams& p = *x.params;
+    const ContactHistory& h = *x.history;
+    const double in[26] = {x.normal.x, x.normal.y, x.normal.z, x.relative_velocity.x, x.relative_velocity.y,
+                           x.relative_velocity.z, x.effective_mass, x.normal_step.force, x.normal_step.increment,
+                           x.normal_step.contact_radius, p.effective_modulus, p.effective_shear_modulus, p.friction,
+                           p.damping_ratio, p.stiffness_ratio_sqrt, h.tangential[0], h.tangential[1],
+                           h.tangential[2], h.direction[0], h.direction[1], h.direction[2], h.turn_unload,
+                           h.turn_reload, static_cast<double>(h.path), static_cast<double>(h.sliding), 0.0};
+    for (int f = 0; f < 26; ++f) v[f][k] = in[f];
+  }
+  MdState<Lanes> md{{v[15], v[16], v[17]}, {v[18], v[19], v[20]}, v[21], v[22], v[23], v[24]};
   V3<Lanes> force, tangential;
   Lanes normal_total;
-  md_contact<Lanes>(v3(a.normal, b.normal), v3(a.relative_velocity, b.relative_velocity),
-                    lanes(a.effective_mass, b.effective_mass), lanes(a.normal_step.force, b.normal_step.force),
-                    lanes(a.normal_step.increment, b.normal_step.increment),
-                    lanes(a.normal_step.contact_radius, b.normal_step.contact_radius),
-                    lanes(pa.effective_modulus, pb.effective_modulus),
-                    lanes(pa.effective_shear_modulus, pb.effective_shear_modulus), lanes(pa.friction, pb.friction),
-                    lanes(pa.damping_ratio, pb.damping_ratio), lanes(pa.stiffness_ratio_sqrt, pb.stiffness_ratio_sqrt),
-                    dt, md, force, tangential, normal_total);
-  const auto put = [&](int k, ContactHistory& h, ContactForce& r, double contact_radius) {
+  md_contact<Lanes>({v[0], v[1], v[2]}, {v[3], v[4], v[5]}, v[6], v[7], v[8], v[9], v[10], v[11], v[12], v[13],
+                    v[14], dt, md, force, tangential, normal_total);
+  for (int k = 0; k < kLanes; ++k) {
+    ContactHistory& h = *c[k]->history;
     h.tangential[0] = md.T.x[k]; h.tangential[1] = md.T.y[k]; h.tangential[2] = md.T.z[k];
     h.direction[0] = md.u.x[k]; h.direction[1] = md.u.y[k]; h.direction[2] = md.u.z[k];
     h.turn_unload = md.turn_unload[k];
     h.turn_reload = md.turn_reload[k];
     h.path = static_cast<int32_t>(md.path[k]);
     h.sliding = static_cast<int32_t>(md.sliding[k]);
-    r = {{force.x[k], force.y[k], force.z[k]}, {tangential.x[k], tangential.y[k], tangential.z[k]}, normal_total[k],
-         contact_radius};
-  };
-  put(0, *a.history, ra, a.normal_step.contact_radius);
-  put(1, *b.history, rb, b.normal_step.contact_radius);
+    r[k] = {{force.x[k], force.y[k], force.z[k]}, {tangential.x[k], tangential.y[k], tangential.z[k]},
+            normal_total[k], c[k]->normal_step.contact_radius};
+  }
 }
 
 template <NormalLaw NL, TangentialLaw TL>

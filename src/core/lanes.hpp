@@ -1,10 +1,12 @@
-// Two-lane arithmetic for the contact kernel. The Mindlin-Deresiewicz kernel
-// is written once, as a template on its number type D: D = double evaluates
-// one contact, D = Lanes two at once in SSE2 registers. Every operation is
-// the same IEEE operation in both, branches are selects, so a contact gets
-// the same bits whichever way it is evaluated (tests/contact/test_lanes.cpp).
+// Lane arithmetic for the contact kernel. The Mindlin-Deresiewicz kernel is
+// written once, as a template on its number type D: D = double evaluates one
+// contact, D = Lanes kLanes at once: eight in AVX-512 registers, four in AVX2
+// ones or two in SSE2 ones, as the build's target allows (DRUMDEM_ARCH). Every operation is the
+// same IEEE operation in both (the build does not contract a*b+c into FMAs),
+// so a contact gets the same bits whichever way it is evaluated
+// (tests/contact/test_lanes.cpp).
 #pragma once
-#include <emmintrin.h>
+#include <immintrin.h>
 
 #include <cmath>
 #include <cstdint>
@@ -13,20 +15,56 @@
 
 namespace drumdem {
 
-using Lanes = double __attribute__((vector_size(16)));     // two doubles
-using LaneMask = int64_t __attribute__((vector_size(16)));  // a comparison of Lanes: all bits set where true
-using LaneBits = uint64_t __attribute__((vector_size(16)));
+#if defined(__AVX512F__)
+inline constexpr int kLanes = 8;
+#elif defined(__AVX2__)
+inline constexpr int kLanes = 4;
+#else
+inline constexpr int kLanes = 2;
+#endif
+using Lanes = double __attribute__((vector_size(8 * kLanes)));
+using LaneMask = int64_t __attribute__((vector_size(8 * kLanes)));  // a comparison of Lanes: all bits set where true
+using LaneBits = uint64_t __attribute__((vector_size(8 * kLanes)));
 
 // select(c, a, b): a where c holds, else b. Both are evaluated for Lanes.
 inline double select(bool c, double a, double b) { return c ? a : b; }
 inline Lanes select(LaneMask c, Lanes a, Lanes b) { return c ? a : b; }
 inline bool all_of(bool c) { return c; }
-inline bool all_of(LaneMask c) { return c[0] != 0 && c[1] != 0; }
 inline bool any_of(bool c) { return c; }
-inline bool any_of(LaneMask c) { return c[0] != 0 || c[1] != 0; }
+#if defined(__AVX512F__)
+inline bool all_of(LaneMask c) {
+  const __m512i m = __builtin_bit_cast(__m512i, c);
+  return _mm512_test_epi64_mask(m, m) == 0xFF;
+}
+inline bool any_of(LaneMask c) {
+  const __m512i m = __builtin_bit_cast(__m512i, c);
+  return _mm512_test_epi64_mask(m, m) != 0;
+}
+// The builtins directly: GCC 12's _mm512_sqrt_pd and _mm512_mul_epu32 pass an
+// undefined vector that -Wuninitialized reports.
+inline Lanes lane_sqrt(Lanes x) {
+  return __builtin_ia32_sqrtpd512_mask(x, x, static_cast<__mmask8>(-1), _MM_FROUND_CUR_DIRECTION);
+}
+inline LaneBits low_words_times(LaneBits a, int64_t b) {  // a's lanes below 2^32 here: a plain 64-bit product
+  return a * static_cast<uint64_t>(b);
+}
+#elif defined(__AVX2__)
+inline bool all_of(LaneMask c) { return _mm256_movemask_pd(__builtin_bit_cast(__m256d, c)) == 0xF; }
+inline bool any_of(LaneMask c) { return _mm256_movemask_pd(__builtin_bit_cast(__m256d, c)) != 0; }
+inline Lanes lane_sqrt(Lanes x) { return _mm256_sqrt_pd(x); }
+inline LaneBits low_words_times(LaneBits a, int64_t b) {  // low 32 bits of each lane times b's, 64-bit products
+  return __builtin_bit_cast(LaneBits, _mm256_mul_epu32(__builtin_bit_cast(__m256i, a), _mm256_set1_epi64x(b)));
+}
+#else
+inline bool all_of(LaneMask c) { return _mm_movemask_pd(__builtin_bit_cast(__m128d, c)) == 0x3; }
+inline bool any_of(LaneMask c) { return _mm_movemask_pd(__builtin_bit_cast(__m128d, c)) != 0; }
+inline Lanes lane_sqrt(Lanes x) { return _mm_sqrt_pd(x); }
+inline LaneBits low_words_times(LaneBits a, int64_t b) {
+  return __builtin_bit_cast(LaneBits, _mm_mul_epu32(__builtin_bit_cast(__m128i, a), _mm_set1_epi64x(b)));
+}
+#endif
 
 inline double lane_sqrt(double x) { return std::sqrt(x); }
-inline Lanes lane_sqrt(Lanes x) { return _mm_sqrt_pd(x); }
 inline double lane_abs(double x) { return std::fabs(x); }
 inline Lanes lane_abs(Lanes x) { return select(x < 0.0, -x, x); }
 
@@ -35,8 +73,7 @@ inline Lanes cube_root(Lanes x) {
   // high / 3 = (high * 0xAAAAAAAB) >> 33 for a 32-bit high word, as the
   // compiler does it for the scalar version.
   const LaneBits high = __builtin_bit_cast(LaneBits, x) >> 32;
-  const LaneBits third = __builtin_bit_cast(
-      LaneBits, _mm_mul_epu32(__builtin_bit_cast(__m128i, high), _mm_set1_epi64x(0xAAAAAAABll))) >> 33;
+  const LaneBits third = low_words_times(high, 0xAAAAAAABll) >> 33;
   Lanes y = __builtin_bit_cast(Lanes, (third + 0x2A9F7893ull) << 32);
   Lanes y3 = y * y * y;
   y *= (y3 + 2.0 * x) / (2.0 * y3 + x);
@@ -48,7 +85,7 @@ inline Lanes cube_root(Lanes x) {
 inline Lanes length_restore(Lanes x) {
   const Lanes series = 1.0 + x * (0.5 + 0.375 * x);
   if (all_of(x < 1e-6)) return series;
-  const Lanes exact = 1.0 / lane_sqrt(select(x < 1.0, 1.0 - x, Lanes{1.0, 1.0}));
+  const Lanes exact = 1.0 / lane_sqrt(select(x < 1.0, 1.0 - x, Lanes{} + 1.0));
   return select(x < 1e-6, series, exact);
 }
 

@@ -81,14 +81,15 @@ constexpr size_t kSortThreshold = 1024;
 // lists, in slot order. A slot whose pair touches gets its force in
 // output[slot] and active = 1; one that does not is skipped after the
 // distance test (history and output are zeroed once, when the pair
-// separates). Mindlin-Deresiewicz contacts are queued and evaluated two at
-// a time (contact/pair_force.hpp); the others at once. Then each particle's
+// separates). Mindlin-Deresiewicz contacts are queued and evaluated kLanes
+// at a time (contact/pair_force.hpp); the others at once. Then each particle's
 // sum over its own slots, in slot order, goes to its force and torque
 // accumulators (the gather adds the slots where it is the partner).
 void pair_contacts(const Model& model, const PeriodicImage& image, double dt, Particles& p, PairList& L,
                    int64_t lo, int64_t hi) {
-  MdContact queued{};
-  int64_t queued_slot = -1;
+  MdContact queued[kLanes];
+  int64_t queued_slot[kLanes];
+  int n_queued = 0;
   const auto put = [&](int64_t sl, Vec3 nrm, const ContactForce& cf) {
     L.output[sl] = PairOutput{cf.force, -cross(nrm, cf.tangential)};
   };
@@ -125,20 +126,19 @@ void pair_contacts(const Model& model, const PeriodicImage& image, double dt, Pa
       }
       const NormalStep ns = pp.normal == NormalLaw::hertz ? normal_step<NormalLaw::hertz>(pp, geo, h)
                                                           : normal_step<NormalLaw::thornton>(pp, geo, h);
-      const MdContact c{&pp, &h, nrm, geo.relative_velocity, geo.effective_mass, ns};
-      if (queued_slot < 0) {
-        queued = c;
-        queued_slot = sl;
-      } else {
-        ContactForce first, second;
-        md_contact_forces(queued, c, dt, first, second);
-        put(queued_slot, queued.normal, first);
-        put(sl, nrm, second);
-        queued_slot = -1;
+      queued[n_queued] = {&pp, &h, nrm, geo.relative_velocity, geo.effective_mass, ns};
+      queued_slot[n_queued] = sl;
+      if (++n_queued == kLanes) {
+        const MdContact* group[kLanes];
+        ContactForce result[kLanes];
+        for (int k = 0; k < kLanes; ++k) group[k] = &queued[k];
+        md_contact_forces(group, dt, result);
+        for (int k = 0; k < kLanes; ++k) put(queued_slot[k], queued[k].normal, result[k]);
+        n_queued = 0;
       }
     }
   }
-  if (queued_slot >= 0) put(queued_slot, queued.normal, md_contact_force(queued, dt));
+  for (int k = 0; k < n_queued; ++k) put(queued_slot[k], queued[k].normal, md_contact_force(queued[k], dt));
   for (int64_t i = lo; i < hi; ++i) {
     Vec3 f, t;
     for (int64_t sl = L.start[i]; sl < L.start[i + 1]; ++sl) {

@@ -1,4 +1,4 @@
-// Two contacts evaluated together in two lanes get the same bits as each
+// Contacts evaluated together, kLanes at a time, get the same bits as each
 // evaluated alone (core/lanes.hpp, contact/pair_force.hpp).
 #include <gtest/gtest.h>
 
@@ -18,17 +18,17 @@ TEST(Lanes, CubeRootSameBitsAsScalar) {
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> unit(1e-300, 1.0);
   for (int k = 0; k < 100000; ++k) {
-    const double a = unit(rng), b = std::ldexp(unit(rng), -static_cast<int>(rng() % 600));
-    const Lanes r = cube_root(Lanes{a, b});
-    ASSERT_EQ(r[0], cube_root(a)) << a;
-    ASSERT_EQ(r[1], cube_root(b)) << b;
+    Lanes x{};
+    for (int l = 0; l < kLanes; ++l) x[l] = l % 2 ? std::ldexp(unit(rng), -static_cast<int>(rng() % 600)) : unit(rng);
+    const Lanes r = cube_root(x);
+    for (int l = 0; l < kLanes; ++l) ASSERT_EQ(r[l], cube_root(x[l])) << x[l];
   }
 }
 
 // Many contacts driven through loading, unloading, reloading, sliding and
 // reversal by random normal and tangential motion, with two materials:
-// pairs of them evaluated in lanes match one-at-a-time, every step, bit for bit.
-TEST(Lanes, MindlinDeresiewiczPairsSameBitsAsOneAtATime) {
+// groups of them evaluated in lanes match one-at-a-time, every step, bit for bit.
+TEST(Lanes, MindlinDeresiewiczGroupsSameBitsAsOneAtATime) {
   const Material glass{"glass", 70e9, 0.25, 2500}, steel{"steel", 210e9, 0.3, 7800};
   const PairParams params[2] = {
       make_pair_params(glass, glass, NormalLaw::thornton, TangentialLaw::mindlin_deresiewicz, 0.35, 0.1, 1.2e8),
@@ -65,17 +65,19 @@ TEST(Lanes, MindlinDeresiewiczPairsSameBitsAsOneAtATime) {
       queued[c] = {&p, &paired[c], g.normal, g.relative_velocity, g.effective_mass, b};
       alone_h[c] = &alone[c];
     }
-    for (int c = 0; c < kContacts; c += 2) {
-      ContactForce r0, r1;
-      md_contact_forces(queued[c], queued[c + 1], dt, r0, r1);
-      MdContact s0 = queued[c], s1 = queued[c + 1];
-      s0.history = alone_h[c];
-      s1.history = alone_h[c + 1];
-      const ContactForce e0 = md_contact_force(s0, dt), e1 = md_contact_force(s1, dt);
-      ASSERT_TRUE(same_bits(r0, e0)) << "contact " << c << " step " << step;
-      ASSERT_TRUE(same_bits(r1, e1)) << "contact " << c + 1 << " step " << step;
-      ASSERT_TRUE(same_bits(paired[c], alone[c])) << "contact " << c << " step " << step;
-      ASSERT_TRUE(same_bits(paired[c + 1], alone[c + 1])) << "contact " << c + 1 << " step " << step;
+    static_assert(kContacts % kLanes == 0);
+    for (int c = 0; c < kContacts; c += kLanes) {
+      const MdContact* group[kLanes];
+      ContactForce lanes[kLanes];
+      for (int l = 0; l < kLanes; ++l) group[l] = &queued[c + l];
+      md_contact_forces(group, dt, lanes);
+      for (int l = 0; l < kLanes; ++l) {
+        MdContact one = queued[c + l];
+        one.history = alone_h[c + l];
+        const ContactForce expected = md_contact_force(one, dt);
+        ASSERT_TRUE(same_bits(lanes[l], expected)) << "contact " << c + l << " step " << step;
+        ASSERT_TRUE(same_bits(paired[c + l], alone[c + l])) << "contact " << c + l << " step " << step;
+      }
     }
     for (int c = 0; c < kContacts; ++c) {
       slid += alone[c].sliding;
