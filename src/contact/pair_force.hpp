@@ -104,37 +104,76 @@ inline ContactForce md_contact_force(const MdContact& c, double dt) {
           c.normal_step.contact_radius};
 }
 
-// kLanes at once, one per lane: the same bits as md_contact_force() on each.
-inline void md_contact_forces(const MdContact* const* c, double dt, ContactForce* r) {
-  Lanes v[26];  // the inputs, lane k from contact k
-  for (int k = 0; k < kLanes; ++k) {
-    const MdContact& x = *c[k];
-    const PairParams& p = *x.params;
-    const ContactHistory& h = *x.history;
-    const double in[26] = {x.normal.x, x.normal.y, x.normal.z, x.relative_velocity.x, x.relative_velocity.y,
-                           x.relative_velocity.z, x.effective_mass, x.normal_step.force, x.normal_step.increment,
-                           x.normal_step.contact_radius, p.effective_modulus, p.effective_shear_modulus, p.friction,
-                           p.damping_ratio, p.stiffness_ratio_sqrt, h.tangential[0], h.tangential[1],
-                           h.tangential[2], h.direction[0], h.direction[1], h.direction[2], h.turn_unload,
-                           h.turn_reload, static_cast<double>(h.path), static_cast<double>(h.sliding), 0.0};
-    for (int f = 0; f < 26; ++f) v[f][k] = in[f];
+// Up to kLanes Mindlin-Deresiewicz contacts queued by the pair loop, stored
+// lane by lane as the kernel reads them.
+struct MdBatch {
+  enum Field { nx, ny, nz, vx, vy, vz, mass, force, increment, radius, modulus, shear, friction, damping, ratio,
+               Tx, Ty, Tz, ux, uy, uz, turn_unload, turn_reload, path, sliding, fields };
+  Lanes in[fields];
+  ContactHistory* history[kLanes];
+  int count = 0;
+
+  void add(const PairParams& p, ContactHistory& h, Vec3 n, Vec3 relative_velocity, double effective_mass,
+           const NormalStep& ns) {
+    const int k = count++;
+    const double v[fields] = {n.x, n.y, n.z, relative_velocity.x, relative_velocity.y, relative_velocity.z,
+                              effective_mass, ns.force, ns.increment, ns.contact_radius, p.effective_modulus,
+                              p.effective_shear_modulus, p.friction, p.damping_ratio, p.stiffness_ratio_sqrt,
+                              h.tangential[0], h.tangential[1], h.tangential[2], h.direction[0], h.direction[1],
+                              h.direction[2], h.turn_unload, h.turn_reload, static_cast<double>(h.path),
+                              static_cast<double>(h.sliding)};
+    for (int f = 0; f < fields; ++f) in[f][k] = v[f];
+    history[k] = &h;
   }
-  MdState<Lanes> md{{v[15], v[16], v[17]}, {v[18], v[19], v[20]}, v[21], v[22], v[23], v[24]};
+};
+
+// Evaluates a full batch, all lanes at once, or lane k alone (the same
+// bits); stores each contact's history and its total force on body 1 and
+// moment -n x T_total in out[k].
+struct ContactOutput {
+  Vec3 force, moment;
+};
+inline void md_contact_batch(const MdBatch& b, double dt, ContactOutput* out) {
+  using F = MdBatch::Field;
+  const Lanes* v = b.in;
+  MdState<Lanes> md{{v[F::Tx], v[F::Ty], v[F::Tz]}, {v[F::ux], v[F::uy], v[F::uz]}, v[F::turn_unload],
+                    v[F::turn_reload], v[F::path], v[F::sliding]};
   V3<Lanes> force, tangential;
   Lanes normal_total;
-  md_contact<Lanes>({v[0], v[1], v[2]}, {v[3], v[4], v[5]}, v[6], v[7], v[8], v[9], v[10], v[11], v[12], v[13],
-                    v[14], dt, md, force, tangential, normal_total);
+  const V3<Lanes> n{v[F::nx], v[F::ny], v[F::nz]};
+  md_contact<Lanes>(n, {v[F::vx], v[F::vy], v[F::vz]}, v[F::mass], v[F::force], v[F::increment], v[F::radius],
+                    v[F::modulus], v[F::shear], v[F::friction], v[F::damping], v[F::ratio], dt, md, force,
+                    tangential, normal_total);
+  // -n x T
+  const V3<Lanes> moment{tangential.y * n.z - tangential.z * n.y, tangential.z * n.x - tangential.x * n.z,
+                         tangential.x * n.y - tangential.y * n.x};
   for (int k = 0; k < kLanes; ++k) {
-    ContactHistory& h = *c[k]->history;
+    ContactHistory& h = *b.history[k];
     h.tangential[0] = md.T.x[k]; h.tangential[1] = md.T.y[k]; h.tangential[2] = md.T.z[k];
     h.direction[0] = md.u.x[k]; h.direction[1] = md.u.y[k]; h.direction[2] = md.u.z[k];
     h.turn_unload = md.turn_unload[k];
     h.turn_reload = md.turn_reload[k];
     h.path = static_cast<int32_t>(md.path[k]);
     h.sliding = static_cast<int32_t>(md.sliding[k]);
-    r[k] = {{force.x[k], force.y[k], force.z[k]}, {tangential.x[k], tangential.y[k], tangential.z[k]},
-            normal_total[k], c[k]->normal_step.contact_radius};
+    out[k] = {{force.x[k], force.y[k], force.z[k]}, {moment.x[k], moment.y[k], moment.z[k]}};
   }
+}
+inline ContactOutput md_contact_lane(const MdBatch& b, int k, double dt) {
+  using F = MdBatch::Field;
+  const auto at = [&](int f) { return b.in[f][k]; };
+  const MdContact c{nullptr, b.history[k], {at(F::nx), at(F::ny), at(F::nz)}, {at(F::vx), at(F::vy), at(F::vz)},
+                    at(F::mass), {at(F::force), at(F::increment), at(F::radius)}};
+  PairParams p;
+  p.effective_modulus = at(F::modulus);
+  p.effective_shear_modulus = at(F::shear);
+  p.friction = at(F::friction);
+  p.damping_ratio = at(F::damping);
+  p.stiffness_ratio_sqrt = at(F::ratio);
+  MdContact with_params = c;
+  with_params.params = &p;
+  const ContactForce r = md_contact_force(with_params, dt);
+  const Vec3 t = r.tangential, nrm = c.normal;
+  return {r.force, {t.y * nrm.z - t.z * nrm.y, t.z * nrm.x - t.x * nrm.z, t.x * nrm.y - t.y * nrm.x}};
 }
 
 template <NormalLaw NL, TangentialLaw TL>

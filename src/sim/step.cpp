@@ -87,9 +87,8 @@ constexpr size_t kSortThreshold = 1024;
 // accumulators (the gather adds the slots where it is the partner).
 void pair_contacts(const Model& model, const PeriodicImage& image, double dt, Particles& p, PairList& L,
                    int64_t lo, int64_t hi) {
-  MdContact queued[kLanes];
-  int64_t queued_slot[kLanes];
-  int n_queued = 0;
+  MdBatch batch;
+  int64_t batch_slot[kLanes];
   const auto put = [&](int64_t sl, Vec3 nrm, const ContactForce& cf) {
     L.output[sl] = PairOutput{cf.force, -cross(nrm, cf.tangential)};
   };
@@ -126,19 +125,20 @@ void pair_contacts(const Model& model, const PeriodicImage& image, double dt, Pa
       }
       const NormalStep ns = pp.normal == NormalLaw::hertz ? normal_step<NormalLaw::hertz>(pp, geo, h)
                                                           : normal_step<NormalLaw::thornton>(pp, geo, h);
-      queued[n_queued] = {&pp, &h, nrm, geo.relative_velocity, geo.effective_mass, ns};
-      queued_slot[n_queued] = sl;
-      if (++n_queued == kLanes) {
-        const MdContact* group[kLanes];
-        ContactForce result[kLanes];
-        for (int k = 0; k < kLanes; ++k) group[k] = &queued[k];
-        md_contact_forces(group, dt, result);
-        for (int k = 0; k < kLanes; ++k) put(queued_slot[k], queued[k].normal, result[k]);
-        n_queued = 0;
+      batch_slot[batch.count] = sl;
+      batch.add(pp, h, nrm, geo.relative_velocity, geo.effective_mass, ns);
+      if (batch.count == kLanes) {
+        ContactOutput out[kLanes];
+        md_contact_batch(batch, dt, out);
+        for (int k = 0; k < kLanes; ++k) L.output[batch_slot[k]] = {out[k].force, out[k].moment};
+        batch.count = 0;
       }
     }
   }
-  for (int k = 0; k < n_queued; ++k) put(queued_slot[k], queued[k].normal, md_contact_force(queued[k], dt));
+  for (int k = 0; k < batch.count; ++k) {
+    const ContactOutput o = md_contact_lane(batch, k, dt);
+    L.output[batch_slot[k]] = {o.force, o.moment};
+  }
   for (int64_t i = lo; i < hi; ++i) {
     Vec3 f, t;
     for (int64_t sl = L.start[i]; sl < L.start[i + 1]; ++sl) {

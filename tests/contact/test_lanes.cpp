@@ -12,7 +12,6 @@ namespace drumdem {
 namespace {
 
 bool same_bits(const ContactHistory& a, const ContactHistory& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
-bool same_bits(const ContactForce& a, const ContactForce& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 TEST(Lanes, CubeRootSameBitsAsScalar) {
   std::mt19937_64 rng(3);
@@ -41,9 +40,9 @@ TEST(Lanes, MindlinDeresiewiczGroupsSameBitsAsOneAtATime) {
   for (int c = 0; c < kContacts; ++c) overlap[c] = 1e-7 * (1.0 + c % 5);
   const double dt = 1e-7, radius = 1e-3, mass = 1e-5;
   int slid = 0, reversed = 0;
+  static_assert(kContacts % kLanes == 0);
   for (int step = 0; step < 3000; ++step) {
-    MdContact queued[kContacts];
-    ContactHistory* alone_h[kContacts];
+    MdBatch batches[kContacts / kLanes], copies[kContacts / kLanes];
     for (int c = 0; c < kContacts; ++c) {
       overlap[c] = std::max(1e-9, overlap[c] * (1.0 + 0.05 * sym(rng)));
       const double tilt = 0.01 * sym(rng);
@@ -62,21 +61,17 @@ TEST(Lanes, MindlinDeresiewiczGroupsSameBitsAsOneAtATime) {
       const NormalStep b = p.normal == NormalLaw::hertz ? normal_step<NormalLaw::hertz>(p, g, paired[c])
                                                         : normal_step<NormalLaw::thornton>(p, g, paired[c]);
       ASSERT_EQ(std::memcmp(&a, &b, sizeof a), 0);
-      queued[c] = {&p, &paired[c], g.normal, g.relative_velocity, g.effective_mass, b};
-      alone_h[c] = &alone[c];
+      batches[c / kLanes].add(p, paired[c], g.normal, g.relative_velocity, g.effective_mass, b);
+      copies[c / kLanes].add(p, alone[c], g.normal, g.relative_velocity, g.effective_mass, a);
     }
-    static_assert(kContacts % kLanes == 0);
-    for (int c = 0; c < kContacts; c += kLanes) {
-      const MdContact* group[kLanes];
-      ContactForce lanes[kLanes];
-      for (int l = 0; l < kLanes; ++l) group[l] = &queued[c + l];
-      md_contact_forces(group, dt, lanes);
+    for (int g = 0; g < kContacts / kLanes; ++g) {
+      ContactOutput lanes[kLanes];
+      md_contact_batch(batches[g], dt, lanes);
       for (int l = 0; l < kLanes; ++l) {
-        MdContact one = queued[c + l];
-        one.history = alone_h[c + l];
-        const ContactForce expected = md_contact_force(one, dt);
-        ASSERT_TRUE(same_bits(lanes[l], expected)) << "contact " << c + l << " step " << step;
-        ASSERT_TRUE(same_bits(paired[c + l], alone[c + l])) << "contact " << c + l << " step " << step;
+        const int c = g * kLanes + l;
+        const ContactOutput one = md_contact_lane(copies[g], l, dt);
+        ASSERT_EQ(std::memcmp(&lanes[l], &one, sizeof one), 0) << "contact " << c << " step " << step;
+        ASSERT_TRUE(same_bits(paired[c], alone[c])) << "contact " << c << " step " << step;
       }
     }
     for (int c = 0; c < kContacts; ++c) {
