@@ -7,19 +7,22 @@
 namespace drumdem {
 namespace {
 
-// A contact that has just opened: clear its history. Hertz contacts leave
-// max_overlap at 0, so the elastic normal force marks a live contact too; the
-// test keeps the (common) no-contact path free of stores.
-inline void open_contact(ContactHistory& h) {
-  if (h.normal_force != 0.0 || h.max_overlap != 0.0) h = ContactHistory{};
+// A contact that has just opened: clear its history. The flag keeps the
+// (common) no-contact path to one byte, without loads of the history.
+inline void open_contact(ContactHistory& h, uint8_t& active) {
+  if (active) {
+    h = ContactHistory{};
+    active = 0;
+  }
 }
 
 // Particle against a locally plane drum surface: n from the particle to the
 // surface (unit), arm = contact point - axis (x-y only), v_wall the surface
 // velocity there. Same kernel as a particle pair with R* = r, m* = m.
 inline void surface_contact(const PairParams& pp, Vec3 n, double overlap, Vec3 arm, Vec3 v_wall, double r,
-                            double m, Vec3 v, Vec3 w, double dt, ContactHistory& h, Vec3& f, Vec3& torque,
-                            DrumLoad& load) {
+                            double m, Vec3 v, Vec3 w, double dt, ContactHistory& h, uint8_t& active, Vec3& f,
+                            Vec3& torque, DrumLoad& load) {
+  active = 1;
   ContactGeometry g;
   g.normal = n;
   g.overlap = overlap;
@@ -56,8 +59,9 @@ double drum_angle_increment(const SpeedSchedule& schedule, double t0, double t1)
 }
 
 void drum_contacts(const Model& model, const Drum& drum, double drum_speed, const Particles& p, int64_t i,
-                   double dt, ContactHistory* h, Vec3& f, Vec3& torque, DrumLoad& load) {
-  load = DrumLoad{};
+                   double dt, ContactHistory* h, uint8_t* active, Vec3& f, Vec3& torque, DrumLoad& load) {
+  // The load is zero already unless a contact was live at the last step.
+  if (active[drum_wall] | active[drum_lower_cap] | active[drum_upper_cap]) load = DrumLoad{};
   const double r = p.radius[i];
   const double dx = p.x[i] - drum.centre_x, dy = p.y[i] - drum.centre_y;
   const double rho2 = dx * dx + dy * dy;
@@ -72,9 +76,9 @@ void drum_contacts(const Model& model, const Drum& drum, double drum_speed, cons
     const Vec3 arm{R * n.x, R * n.y, 0.0};
     const Vec3 v_wall{-drum_speed * arm.y, drum_speed * arm.x, 0.0};
     surface_contact(model.pair(mi, drum.material), n, rho + r - R, arm, v_wall, r, p.mass[i], p.velocity(i),
-                    p.spin(i), dt, h[drum_wall], f, torque, load);
+                    p.spin(i), dt, h[drum_wall], active[drum_wall], f, torque, load);
   } else {
-    open_contact(h[drum_wall]);
+    open_contact(h[drum_wall], active[drum_wall]);
   }
 
   if (!drum_has_caps(model, drum)) return;
@@ -83,14 +87,14 @@ void drum_contacts(const Model& model, const Drum& drum, double drum_speed, cons
   const Vec3 v_cap{-drum_speed * dy, drum_speed * dx, 0.0};
   if (z - z_lower < r)
     surface_contact(model.pair(mi, drum.cap_material), {0.0, 0.0, -1.0}, r - (z - z_lower), arm, v_cap, r,
-                    p.mass[i], p.velocity(i), p.spin(i), dt, h[drum_lower_cap], f, torque, load);
+                    p.mass[i], p.velocity(i), p.spin(i), dt, h[drum_lower_cap], active[drum_lower_cap], f, torque, load);
   else
-    open_contact(h[drum_lower_cap]);
+    open_contact(h[drum_lower_cap], active[drum_lower_cap]);
   if (z_upper - z < r)
     surface_contact(model.pair(mi, drum.cap_material), {0.0, 0.0, 1.0}, r - (z_upper - z), arm, v_cap, r,
-                    p.mass[i], p.velocity(i), p.spin(i), dt, h[drum_upper_cap], f, torque, load);
+                    p.mass[i], p.velocity(i), p.spin(i), dt, h[drum_upper_cap], active[drum_upper_cap], f, torque, load);
   else
-    open_contact(h[drum_upper_cap]);
+    open_contact(h[drum_upper_cap], active[drum_upper_cap]);
 }
 
 }  // namespace drumdem

@@ -57,11 +57,12 @@ double drum_angle_increment(const SpeedSchedule& schedule, double t0, double t1)
 // Contact of particle i with the drum wall and its caps at drum speed
 // `drum_speed` (rad/s, counter-clockwise seen from +z). Histories h[0] wall,
 // h[1] lower cap, h[2] upper cap (reset to {} when a contact opens; the cap
-// histories are left alone when the drum has no caps). Adds the force and
-// torque on the particle to f and torque, and writes (overwrites) the load
-// this particle puts on the drum into `load`. No allocation.
+// histories are left alone when the drum has no caps); active[k] is 1 while
+// h[k] holds a contact (State::drum_active). Adds the force and torque on the
+// particle to f and torque, and writes the load this particle puts on the
+// drum into `load`, which must be zero if no contact was live. No allocation.
 void drum_contacts(const Model& model, const Drum& drum, double drum_speed, const Particles& p, int64_t i,
-                   double dt, ContactHistory* h, Vec3& f, Vec3& torque, DrumLoad& load);
+                   double dt, ContactHistory* h, uint8_t* active, Vec3& f, Vec3& torque, DrumLoad& load);
 
 // Centre outside the drum: radially beyond R, or (DrumEnds::caps) below z_min
 // or above z_min + length; a non-finite position counts as outside. An

@@ -26,10 +26,11 @@ static_assert(sizeof(RunProgress) == 80 && std::is_trivially_copyable_v<RunProgr
 constexpr size_t vec = sizeof(std::vector<double>);
 static_assert(sizeof(Particles) == 21 * vec, "new Particles field: add it to visit_particle_fields");
 // Not saved, derived on restore (advance() rebuilds them when their sizes do
-// not match): PairList::active and State::wall_active (from the histories),
+// not match): PairList::active, State::wall_active and State::drum_active
+// (from the histories),
 // PairList::thread_partners (build scratch).
 static_assert(sizeof(PairList) == 17 * vec + 8, "new PairList field: add it to visit_checkpoint_fields");
-static_assert(sizeof(State) == sizeof(Particles) + sizeof(PairList) + 4 * vec + 8 + sizeof(RunProgress) + 16 + 8 +
+static_assert(sizeof(State) == sizeof(Particles) + sizeof(PairList) + 5 * vec + 8 + sizeof(RunProgress) + 16 + 8 +
                                    sizeof(PhaseTimes),
               "new State field: add it to visit_checkpoint_fields");
 

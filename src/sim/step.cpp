@@ -151,10 +151,13 @@ void pair_contacts(const Model& model, const PeriodicImage& image, double dt, Pa
   }
 }
 
-// The wall flags from the wall history (after a restore or a resize).
+// The wall and drum flags from their histories (after a restore or a resize).
 void derive_wall_active(State& s) {
   s.wall_active.resize(s.wall_history.size());
   for (size_t k = 0; k < s.wall_history.size(); ++k) s.wall_active[k] = s.wall_history[k].max_overlap != 0.0;
+  s.drum_active.resize(s.drum_history.size());
+  for (size_t k = 0; k < s.drum_history.size(); ++k)
+    s.drum_active[k] = s.drum_history[k].normal_force != 0.0 || s.drum_history[k].max_overlap != 0.0;
 }
 
 }  // namespace
@@ -173,6 +176,7 @@ void prepare(const Model& model, State& s) {
   s.wall_active.assign(s.wall_history.size(), 0);
   s.drum_history.assign(model.drum ? drum_contact_count * p.size() : 0, ContactHistory{});
   s.drum_load.assign(model.drum ? p.size() : 0, DrumLoad{});
+  s.drum_active.assign(s.drum_history.size(), 0);
   build_pair_list(model, p, s.pairs);
   s.pair_list_stale = false;
 }
@@ -180,9 +184,9 @@ void prepare(const Model& model, State& s) {
 void adopt(const Model& model, State& s) {
   const size_t n = s.particles.size();
   if (s.wall_history.size() != model.walls.size() * n) s.wall_history.assign(model.walls.size() * n, ContactHistory{});
-  derive_wall_active(s);
   const size_t drum_entries = model.drum ? drum_contact_count * n : 0;
   if (s.drum_history.size() != drum_entries) s.drum_history.assign(drum_entries, ContactHistory{});
+  derive_wall_active(s);
   s.drum_load.assign(model.drum ? n : 0, DrumLoad{});
   build_pair_list(model, s.particles, s.pairs);  // carries the pair history
   s.pair_list_stale = false;
@@ -206,7 +210,8 @@ void advance(const Model& model, State& s, int64_t steps) {
              L.reverse_start.size() != p.size() + 1) {
     refresh_pair_index(L, p.size());  // a list restored without its derived arrays
   }
-  if (s.wall_active.size() != s.wall_history.size()) derive_wall_active(s);
+  if (s.wall_active.size() != s.wall_history.size() || s.drum_active.size() != s.drum_history.size())
+    derive_wall_active(s);
 
   for (int64_t k = 0; k < steps; ++k) {
     // Semi-implicit global damping (A.34): v' = keep v + dt_eff a; on only in its window of stage time.
@@ -264,7 +269,8 @@ void advance(const Model& model, State& s, int64_t steps) {
               wall_contact(model, model.walls[w], p, i, s.time, s.wall_history[w * n + i], s.wall_active[w * n + i],
                            f, m);
             if (drum)
-              drum_contacts(model, *drum, drum_speed, p, i, dt, &s.drum_history[drum_contact_count * i], f, m,
+              drum_contacts(model, *drum, drum_speed, p, i, dt, &s.drum_history[drum_contact_count * i],
+                            &s.drum_active[drum_contact_count * i], f, m,
                             s.drum_load[i]);
             p.fx[i] += f.x; p.fy[i] += f.y; p.fz[i] += f.z;
             p.tx[i] += m.x; p.ty[i] += m.y; p.tz[i] += m.z;

@@ -41,7 +41,10 @@ struct State {
   // adopt and advance whenever its size does not match.
   std::vector<uint8_t> wall_active;
   std::vector<ContactHistory> drum_history;  // [3 * particle + k]: k = 0 drum wall, 1 lower cap, 2 upper cap
-  std::vector<DrumLoad> drum_load;           // [particle], this step's loads on the drum (not history)
+  // 1 B per drum_history entry, as wall_active: the step reads a drum contact's
+  // history only while it is live. Derived (normal_force or max_overlap != 0).
+  std::vector<uint8_t> drum_active;
+  std::vector<DrumLoad> drum_load;           // [particle], this step's loads on the drum (not history); zero without contact
   double drum_angle = 0.0;                   // rad turned by the drum since t = 0
   RunProgress progress;
   double time = 0.0;                         // s
@@ -52,7 +55,7 @@ struct State {
   size_t bytes() const {
     return particles.bytes() + pairs.bytes() +
            (wall_history.capacity() + drum_history.capacity()) * sizeof(ContactHistory) + wall_active.capacity() +
-           drum_load.capacity() * sizeof(DrumLoad);
+           drum_active.capacity() + drum_load.capacity() * sizeof(DrumLoad);
   }
 };
 

@@ -67,7 +67,9 @@ struct Result {
 
 Result contact(const Model& m, double speed, const Particles& p, ContactHistory* h) {
   Result r;
-  drum_contacts(m, *m.drum, speed, p, 0, m.time_step, h, r.f, r.torque, r.load);
+  uint8_t active[drum_contact_count];  // as the step derives them
+  for (int k = 0; k < drum_contact_count; ++k) active[k] = h[k].normal_force != 0.0 || h[k].max_overlap != 0.0;
+  drum_contacts(m, *m.drum, speed, p, 0, m.time_step, h, active, r.f, r.torque, r.load);
   return r;
 }
 
