@@ -58,14 +58,21 @@ int info_command(const std::string& file, bool json, int threads) {
   const double per_step = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() /
                           double(std::max<int64_t>(probe.step, 1));
   const double expected = per_step * double(sc.total_steps());
+  // Contacts per particle during the trial: a fill scenario's trial runs on
+  // the loose fill, with few contacts, and its estimate is then a lower bound.
+  int64_t touching = 0;
+  for (uint8_t a : probe.pairs.active) touching += a;
+  const double trial_contacts = n > 0 ? 2.0 * double(touching) / double(n) : 0.0;
+  const bool loose = trial_contacts < 1.0;
   if (json) {
     fmt::print("{{\"scenario\": \"{}\", \"particles\": {}, \"dimension\": {}, \"stages\": {}, \"drum_speed_rad_s\": {}, "
                "\"froude_number\": {}, \"critical_speed_rad_s\": {}, \"fraction_of_critical_speed\": {}, "
                "\"critical_time_step_s\": {}, \"time_step_s\": {}, \"steps\": {}, \"revolutions\": {}, "
-               "\"expected_run_time_s\": {}, \"threads\": {}, \"trial_error\": \"{}\"}}\n",
+               "\"expected_run_time_s\": {}, \"expected_run_time_is_lower_bound\": {}, "
+               "\"trial_contacts_per_particle\": {}, \"threads\": {}, \"trial_error\": \"{}\"}}\n",
                sc.file, n, m.dimension, sc.stages.size(), speed, froude, omega_c, omega_c > 0 ? speed / omega_c : 0.0,
-               sc.critical_time_step, m.time_step, sc.total_steps(), revolutions, expected, omp_get_max_threads(),
-               trial_failed);
+               sc.critical_time_step, m.time_step, sc.total_steps(), revolutions, expected, loose, trial_contacts,
+               omp_get_max_threads(), trial_failed);
     return 0;
   }
   fmt::print("scenario        {}\n", sc.file);
@@ -82,8 +89,12 @@ int info_command(const std::string& file, bool json, int threads) {
     fmt::print("stage {:<10}{:.6g} s, {} steps, {:.3f} revolutions\n", st.name, st.duration, st.steps,
                stage_revolutions(st));
   fmt::print("total           {} steps, {:.3f} revolutions\n", sc.total_steps(), revolutions);
-  fmt::print("expected time   {:.0f} s on {} thread(s) ({:.3g} particle-steps/s measured over {} steps)\n", expected,
-             omp_get_max_threads(), per_step > 0 ? double(n) / per_step : 0.0, probe.step);
+  fmt::print("expected time   {}{:.0f} s on {} thread(s) ({:.3g} particle-steps/s measured over {} steps at {:.2f} "
+             "contacts/particle)\n", loose ? "at least " : "", expected, omp_get_max_threads(),
+             per_step > 0 ? double(n) / per_step : 0.0, probe.step, trial_contacts);
+  if (loose)
+    fmt::print("                the trial ran on a loose fill with few contacts; a settled bed costs more per "
+               "step (rolling-2d-quick: 4x the estimate)\n");
   if (!trial_failed.empty()) fmt::print("WARNING         the quick trial run failed: {}\n", trial_failed);
   return 0;
 }
