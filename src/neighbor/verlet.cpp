@@ -128,11 +128,21 @@ void bin_particles(const CellGrid& g, const Particles& p, PairList& L) {
   for (size_t i = 0; i < n; ++i) L.cell_particles[fill[L.particle_cell[i]]++] = static_cast<int32_t>(i);
 }
 
+// resize() that grows a filled vector by 1/8 beyond the size, not by the 2x
+// of std::vector's growth: the per-slot arrays are most of the memory, and a
+// list that grows a little at a rebuild must not double them. The first
+// build sizes them exactly.
+template <class T>
+void resize_with_margin(std::vector<T>& v, size_t n) {
+  if (v.capacity() < n) v.reserve(v.empty() ? n : n + n / 8);
+  v.resize(n);
+}
+
 void build_reverse_index(PairList& L, size_t n) {
   L.reverse_start.assign(n + 1, 0);
   for (int32_t j : L.partner) ++L.reverse_start[j + 1];
   std::partial_sum(L.reverse_start.begin(), L.reverse_start.end(), L.reverse_start.begin());
-  L.reverse_slot.resize(L.partner.size());
+  resize_with_margin(L.reverse_slot, L.partner.size());
   std::vector<int64_t>& cursor = L.next_start;
   cursor.assign(L.reverse_start.begin(), L.reverse_start.end() - 1);
   for (int64_t s = 0; s < static_cast<int64_t>(L.partner.size()); ++s) L.reverse_slot[cursor[L.partner[s]]++] = s;
@@ -231,10 +241,10 @@ void build_pair_list(const Model& model, Particles& p, PairList& L) {
 #pragma omp single
     {
       std::partial_sum(next_start.begin(), next_start.end(), next_start.begin());
-      L.next_partner.resize(next_start[n]);
-      L.next_history.resize(next_start[n]);
-      L.active.resize(next_start[n]);
-      L.output.resize(next_start[n]);
+      resize_with_margin(L.next_partner, next_start[n]);
+      resize_with_margin(L.next_history, next_start[n]);
+      resize_with_margin(L.active, next_start[n]);
+      resize_with_margin(L.output, next_start[n]);
     }
     std::copy(found.begin(), found.end(), L.next_partner.begin() + next_start[lo]);
     std::fill(L.output.begin() + next_start[lo], L.output.begin() + next_start[hi], PairOutput{});
