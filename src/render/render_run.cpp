@@ -82,15 +82,7 @@ struct Run {
 Run load_run(const fs::path& dir) {
   Run run;
   run.dir = dir;
-  std::ifstream src(dir / "source.txt");
-  std::string source;
-  if (!src || !std::getline(src, source))
-    throw Error(fmt::format("{}: not a drumdem run directory (no source.txt)", dir.string()));
-  std::ifstream in(dir / "scenario.toml");
-  if (!in) throw Error(fmt::format("{}: not a drumdem run directory (no scenario.toml)", dir.string()));
-  std::stringstream text;
-  text << in.rdbuf();
-  run.scenario = parse_scenario(text.str(), source);
+  run.scenario = load_run_scenario(dir.string());
   run.rows = read_frames_csv(dir / "frames.csv");
   const auto& stages = run.scenario.stages;
   run.stage_start.assign(stages.size(), 0.0);

@@ -267,15 +267,7 @@ void run_scenario(const std::string& file, const RunnerOptions& opt) {
 void resume_run(const std::string& directory, const RunnerOptions& opt) {
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
   const fs::path dir = directory;
-  std::ifstream src(dir / "source.txt");
-  std::string source;
-  if (!src || !std::getline(src, source))
-    throw Error(fmt::format("{}: not a drumdem run directory (no source.txt)", dir.string()));
-  std::ifstream in(dir / "scenario.toml");
-  if (!in) throw Error(fmt::format("{}: not a drumdem run directory (no scenario.toml)", dir.string()));
-  std::stringstream text;
-  text << in.rdbuf();
-  Scenario sc = parse_scenario(text.str(), source);
+  Scenario sc = load_run_scenario(directory);
   read_checkpoint(dir / "checkpoint.bin", sc.state);
   State& s = sc.state;
   if (s.progress.finished) {

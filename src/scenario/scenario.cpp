@@ -433,4 +433,17 @@ Scenario load_scenario(const std::string& file) {
   return parse_scenario(ss.str(), file);
 }
 
+Scenario load_run_scenario(const std::string& run_directory) {
+  const std::filesystem::path dir = run_directory;
+  std::ifstream src(dir / "source.txt");
+  std::string source;
+  if (!src || !std::getline(src, source))
+    throw Error(fmt::format("{}: not a drumdem run directory (no source.txt)", dir.string()));
+  std::ifstream in(dir / "scenario.toml");
+  if (!in) throw Error(fmt::format("{}: not a drumdem run directory (no scenario.toml)", dir.string()));
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_scenario(text.str(), source);
+}
+
 }  // namespace drumdem

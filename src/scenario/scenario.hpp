@@ -59,5 +59,8 @@ struct Scenario {
 Scenario load_scenario(const std::string& file);
 // The same from text (tests); `file` names it in messages and resolves relative paths.
 Scenario parse_scenario(const std::string& text, const std::string& file);
+// The scenario a run directory saved (its scenario.toml, read as the source
+// file named in source.txt, so relative paths resolve as in the first run).
+Scenario load_run_scenario(const std::string& run_directory);
 
 }  // namespace drumdem
