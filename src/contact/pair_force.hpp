@@ -8,6 +8,7 @@
 #include "contact/normal_law.hpp"
 #include "contact/tangential_law.hpp"
 #include "model/contact_model.hpp"
+#include "state/pair_list.hpp"
 
 namespace drumdem {
 
@@ -79,42 +80,18 @@ template <class D>
   force = (-normal_total) * n - tangential;
 }
 
-// One Mindlin-Deresiewicz contact after its normal step, as the pair loop
-// queues it to evaluate two at a time.
-struct MdContact {
-  const PairParams* params;
-  ContactHistory* history;
-  Vec3 normal, relative_velocity;
-  double effective_mass;
-  NormalStep normal_step;
-};
-
-inline ContactForce md_contact_force(const MdContact& c, double dt) {
-  const PairParams& p = *c.params;
-  MdState<double> md = md_state(*c.history);
-  V3<double> force, tangential;
-  double normal_total;
-  md_contact<double>({c.normal.x, c.normal.y, c.normal.z},
-                     {c.relative_velocity.x, c.relative_velocity.y, c.relative_velocity.z}, c.effective_mass,
-                     c.normal_step.force, c.normal_step.increment, c.normal_step.contact_radius, p.effective_modulus,
-                     p.effective_shear_modulus, p.friction, p.damping_ratio, p.stiffness_ratio_sqrt, dt, md, force,
-                     tangential, normal_total);
-  store(md, *c.history);
-  return {{force.x, force.y, force.z}, {tangential.x, tangential.y, tangential.z}, normal_total,
-          c.normal_step.contact_radius};
-}
-
-// Up to kLanes Mindlin-Deresiewicz contacts queued by the pair loop, stored
-// lane by lane as the kernel reads them.
+// Up to kLanes Mindlin-Deresiewicz contacts queued by the pair loop after
+// their normal step, stored lane by lane as the kernel reads them.
 struct MdBatch {
   enum Field { nx, ny, nz, vx, vy, vz, mass, force, increment, radius, modulus, shear, friction, damping, ratio,
                Tx, Ty, Tz, ux, uy, uz, turn_unload, turn_reload, path, sliding, fields };
   Lanes in[fields];
   ContactHistory* history[kLanes];
+  PairOutput* output[kLanes];
   int count = 0;
 
-  void add(const PairParams& p, ContactHistory& h, Vec3 n, Vec3 relative_velocity, double effective_mass,
-           const NormalStep& ns) {
+  void add(const PairParams& p, ContactHistory& h, PairOutput& out, Vec3 n, Vec3 relative_velocity,
+           double effective_mass, const NormalStep& ns) {
     const int k = count++;
     const double v[fields] = {n.x, n.y, n.z, relative_velocity.x, relative_velocity.y, relative_velocity.z,
                               effective_mass, ns.force, ns.increment, ns.contact_radius, p.effective_modulus,
@@ -124,56 +101,50 @@ struct MdBatch {
                               static_cast<double>(h.sliding)};
     for (int f = 0; f < fields; ++f) in[f][k] = v[f];
     history[k] = &h;
+    output[k] = &out;
   }
 };
 
-// Evaluates a full batch, all lanes at once, or lane k alone (the same
-// bits); stores each contact's history and its total force on body 1 and
-// moment -n x T_total in out[k].
-struct ContactOutput {
-  Vec3 force, moment;
-};
-inline void md_contact_batch(const MdBatch& b, double dt, ContactOutput* out) {
+// The batch's contacts as D: all lanes (D = Lanes, at(f) = in[f]) or one
+// (D = double, at(f) = in[f][k]). Updates md and gives the total force on
+// body 1 and the moment -n x T_total.
+template <class D, class Get>
+[[gnu::always_inline]] inline void md_batch_contacts(Get at, double dt, MdState<D>& md, V3<D>& force,
+                                                     V3<D>& moment) {
   using F = MdBatch::Field;
-  const Lanes* v = b.in;
-  MdState<Lanes> md{{v[F::Tx], v[F::Ty], v[F::Tz]}, {v[F::ux], v[F::uy], v[F::uz]}, v[F::turn_unload],
-                    v[F::turn_reload], v[F::path], v[F::sliding]};
-  V3<Lanes> force, tangential;
-  Lanes normal_total;
-  const V3<Lanes> n{v[F::nx], v[F::ny], v[F::nz]};
-  md_contact<Lanes>(n, {v[F::vx], v[F::vy], v[F::vz]}, v[F::mass], v[F::force], v[F::increment], v[F::radius],
-                    v[F::modulus], v[F::shear], v[F::friction], v[F::damping], v[F::ratio], dt, md, force,
-                    tangential, normal_total);
-  // -n x T
-  const V3<Lanes> moment{tangential.y * n.z - tangential.z * n.y, tangential.z * n.x - tangential.x * n.z,
-                         tangential.x * n.y - tangential.y * n.x};
+  md = {{at(F::Tx), at(F::Ty), at(F::Tz)}, {at(F::ux), at(F::uy), at(F::uz)}, at(F::turn_unload),
+        at(F::turn_reload), at(F::path), at(F::sliding)};
+  const V3<D> n{at(F::nx), at(F::ny), at(F::nz)};
+  V3<D> tangential;
+  D normal_total;
+  md_contact<D>(n, {at(F::vx), at(F::vy), at(F::vz)}, at(F::mass), at(F::force), at(F::increment), at(F::radius),
+                at(F::modulus), at(F::shear), at(F::friction), at(F::damping), at(F::ratio), dt, md, force,
+                tangential, normal_total);
+  moment = {tangential.y * n.z - tangential.z * n.y, tangential.z * n.x - tangential.x * n.z,
+            tangential.x * n.y - tangential.y * n.x};
+}
+
+// Evaluates a full batch, all lanes at once, into the contacts' histories
+// and outputs.
+inline void md_contact_batch(const MdBatch& b, double dt) {
+  MdState<Lanes> md;
+  V3<Lanes> force, moment;
+  md_batch_contacts<Lanes>([&](int f) { return b.in[f]; }, dt, md, force, moment);
   for (int k = 0; k < kLanes; ++k) {
-    ContactHistory& h = *b.history[k];
-    h.tangential[0] = md.T.x[k]; h.tangential[1] = md.T.y[k]; h.tangential[2] = md.T.z[k];
-    h.direction[0] = md.u.x[k]; h.direction[1] = md.u.y[k]; h.direction[2] = md.u.z[k];
-    h.turn_unload = md.turn_unload[k];
-    h.turn_reload = md.turn_reload[k];
-    h.path = static_cast<int32_t>(md.path[k]);
-    h.sliding = static_cast<int32_t>(md.sliding[k]);
-    out[k] = {{force.x[k], force.y[k], force.z[k]}, {moment.x[k], moment.y[k], moment.z[k]}};
+    store(MdState<double>{{md.T.x[k], md.T.y[k], md.T.z[k]}, {md.u.x[k], md.u.y[k], md.u.z[k]},
+                          md.turn_unload[k], md.turn_reload[k], md.path[k], md.sliding[k]},
+          *b.history[k]);
+    *b.output[k] = {{force.x[k], force.y[k], force.z[k]}, {moment.x[k], moment.y[k], moment.z[k]}};
   }
 }
-inline ContactOutput md_contact_lane(const MdBatch& b, int k, double dt) {
-  using F = MdBatch::Field;
-  const auto at = [&](int f) { return b.in[f][k]; };
-  const MdContact c{nullptr, b.history[k], {at(F::nx), at(F::ny), at(F::nz)}, {at(F::vx), at(F::vy), at(F::vz)},
-                    at(F::mass), {at(F::force), at(F::increment), at(F::radius)}};
-  PairParams p;
-  p.effective_modulus = at(F::modulus);
-  p.effective_shear_modulus = at(F::shear);
-  p.friction = at(F::friction);
-  p.damping_ratio = at(F::damping);
-  p.stiffness_ratio_sqrt = at(F::ratio);
-  MdContact with_params = c;
-  with_params.params = &p;
-  const ContactForce r = md_contact_force(with_params, dt);
-  const Vec3 t = r.tangential, nrm = c.normal;
-  return {r.force, {t.y * nrm.z - t.z * nrm.y, t.z * nrm.x - t.x * nrm.z, t.x * nrm.y - t.y * nrm.x}};
+
+// Lane k alone (a batch left short): the same bits as in a full batch.
+inline void md_contact_lane(const MdBatch& b, int k, double dt) {
+  MdState<double> md;
+  V3<double> force, moment;
+  md_batch_contacts<double>([&](int f) { return b.in[f][k]; }, dt, md, force, moment);
+  store(md, *b.history[k]);
+  *b.output[k] = {{force.x, force.y, force.z}, {moment.x, moment.y, moment.z}};
 }
 
 template <NormalLaw NL, TangentialLaw TL>
@@ -185,8 +156,16 @@ inline ContactForce contact_force_of(const PairParams& p, const ContactGeometry&
   const NormalStep ns = normal_step<NL>(p, g, h);
   const Vec3 n = g.normal;
   const double a = ns.contact_radius;
-  if constexpr (TL == TangentialLaw::mindlin_deresiewicz)
-    return md_contact_force({&p, &h, n, g.relative_velocity, g.effective_mass, ns}, dt);
+  if constexpr (TL == TangentialLaw::mindlin_deresiewicz) {
+    MdState<double> md = md_state(h);
+    V3<double> force, tangential;
+    double normal_total;
+    md_contact<double>({n.x, n.y, n.z}, {g.relative_velocity.x, g.relative_velocity.y, g.relative_velocity.z},
+                       g.effective_mass, ns.force, ns.increment, a, p.effective_modulus, p.effective_shear_modulus,
+                       p.friction, p.damping_ratio, p.stiffness_ratio_sqrt, dt, md, force, tangential, normal_total);
+    store(md, h);
+    return {{force.x, force.y, force.z}, {tangential.x, tangential.y, tangential.z}, normal_total, a};
+  }
   const double approach_rate = dot(g.relative_velocity, n);  // > 0 approaching (READING-NOTES 2)
   const Vec3 slip_rate = g.relative_velocity - approach_rate * n;
   // Dashpots: 2 beta_c sqrt(m* k) times the rate (A.19, A.26, READING-NOTES 3).

@@ -88,7 +88,6 @@ constexpr size_t kSortThreshold = 1024;
 void pair_contacts(const Model& model, const PeriodicImage& image, double dt, Particles& p, PairList& L,
                    int64_t lo, int64_t hi) {
   MdBatch batch;
-  int64_t batch_slot[kLanes];
   const auto put = [&](int64_t sl, Vec3 nrm, const ContactForce& cf) {
     L.output[sl] = PairOutput{cf.force, -cross(nrm, cf.tangential)};
   };
@@ -125,20 +124,14 @@ void pair_contacts(const Model& model, const PeriodicImage& image, double dt, Pa
       }
       const NormalStep ns = pp.normal == NormalLaw::hertz ? normal_step<NormalLaw::hertz>(pp, geo, h)
                                                           : normal_step<NormalLaw::thornton>(pp, geo, h);
-      batch_slot[batch.count] = sl;
-      batch.add(pp, h, nrm, geo.relative_velocity, geo.effective_mass, ns);
+      batch.add(pp, h, L.output[sl], nrm, geo.relative_velocity, geo.effective_mass, ns);
       if (batch.count == kLanes) {
-        ContactOutput out[kLanes];
-        md_contact_batch(batch, dt, out);
-        for (int k = 0; k < kLanes; ++k) L.output[batch_slot[k]] = {out[k].force, out[k].moment};
+        md_contact_batch(batch, dt);
         batch.count = 0;
       }
     }
   }
-  for (int k = 0; k < batch.count; ++k) {
-    const ContactOutput o = md_contact_lane(batch, k, dt);
-    L.output[batch_slot[k]] = {o.force, o.moment};
-  }
+  for (int k = 0; k < batch.count; ++k) md_contact_lane(batch, k, dt);
   for (int64_t i = lo; i < hi; ++i) {
     Vec3 f, t;
     for (int64_t sl = L.start[i]; sl < L.start[i + 1]; ++sl) {

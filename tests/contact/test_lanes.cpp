@@ -43,6 +43,7 @@ TEST(Lanes, MindlinDeresiewiczGroupsSameBitsAsOneAtATime) {
   static_assert(kContacts % kLanes == 0);
   for (int step = 0; step < 3000; ++step) {
     MdBatch batches[kContacts / kLanes], copies[kContacts / kLanes];
+    PairOutput out_paired[kContacts], out_alone[kContacts];
     for (int c = 0; c < kContacts; ++c) {
       overlap[c] = std::max(1e-9, overlap[c] * (1.0 + 0.05 * sym(rng)));
       const double tilt = 0.01 * sym(rng);
@@ -61,16 +62,15 @@ TEST(Lanes, MindlinDeresiewiczGroupsSameBitsAsOneAtATime) {
       const NormalStep b = p.normal == NormalLaw::hertz ? normal_step<NormalLaw::hertz>(p, g, paired[c])
                                                         : normal_step<NormalLaw::thornton>(p, g, paired[c]);
       ASSERT_EQ(std::memcmp(&a, &b, sizeof a), 0);
-      batches[c / kLanes].add(p, paired[c], g.normal, g.relative_velocity, g.effective_mass, b);
-      copies[c / kLanes].add(p, alone[c], g.normal, g.relative_velocity, g.effective_mass, a);
+      batches[c / kLanes].add(p, paired[c], out_paired[c], g.normal, g.relative_velocity, g.effective_mass, b);
+      copies[c / kLanes].add(p, alone[c], out_alone[c], g.normal, g.relative_velocity, g.effective_mass, a);
     }
     for (int g = 0; g < kContacts / kLanes; ++g) {
-      ContactOutput lanes[kLanes];
-      md_contact_batch(batches[g], dt, lanes);
+      md_contact_batch(batches[g], dt);
       for (int l = 0; l < kLanes; ++l) {
         const int c = g * kLanes + l;
-        const ContactOutput one = md_contact_lane(copies[g], l, dt);
-        ASSERT_EQ(std::memcmp(&lanes[l], &one, sizeof one), 0) << "contact " << c << " step " << step;
+        md_contact_lane(copies[g], l, dt);
+        ASSERT_EQ(std::memcmp(&out_paired[c], &out_alone[c], sizeof(PairOutput)), 0) << "contact " << c << " step " << step;
         ASSERT_TRUE(same_bits(paired[c], alone[c])) << "contact " << c << " step " << step;
       }
     }
