@@ -9,7 +9,7 @@ namespace {
 
 // A contact that has just opened: clear its history. The flag keeps the
 // (common) no-contact path to one byte, without loads of the history.
-inline void open_contact(ContactHistory& h, uint8_t& active) {
+[[maybe_unused]] inline void open_contact(ContactHistory& h, uint8_t& active) {
   if (active) {
     h = ContactHistory{};
     active = 0;

@@ -140,11 +140,12 @@ void write_particles_vtp(const std::filesystem::path& path, const State& s, VtkE
   data_array(out, "velocity", interleave(p.vx, p.vy, p.vz), 3, enc);
   data_array(out, "angular_velocity", interleave(p.wx, p.wy, p.wz), 3, enc);
   data_array(out, "speed", speed, 1, enc);
+  if (!s.wetting.empty()) data_array(out, "wet_surface_energy", p.wet_surface_energy, 1, enc);
   out += "      </PointData>\n";
   points(out, p, enc);
   cells(out, "Verts", verts, 1, enc);
   out += end_piece;
-  write_file_atomic(path, out, false);
+  write_file_atomic(path, out, false, "vtk");
 }
 
 void write_contacts_vtp(const std::filesystem::path& path, const State& s, const ContactForces& contacts,
@@ -169,7 +170,7 @@ void write_contacts_vtp(const std::filesystem::path& path, const State& s, const
   points(out, s.particles, enc);
   cells(out, "Lines", lines, 2, enc);
   out += end_piece;
-  write_file_atomic(path, out, false);
+  write_file_atomic(path, out, false, "vtk");
 }
 
 PvdSeries::PvdSeries(std::filesystem::path pvd_path) : path_(std::move(pvd_path)) {}

@@ -8,12 +8,16 @@
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <numbers>
 
 #include "analysis/drum_numbers.hpp"
 #include "analysis/monitors.hpp"
 #include "core/error.hpp"
+#include "core/kill_point.hpp"
+#include "granulation/granulation.hpp"
+#include "granulation/granules.hpp"
 #include "io/checkpoint.hpp"
 #include "io/csv_file.hpp"
 #include "io/csv_recorder.hpp"
@@ -34,7 +38,7 @@ constexpr const char* monitors_header =
     "time_s,stage,particle_contacts,wall_contacts,mean_speed_m_s,max_speed_m_s,com_x_m,com_y_m,com_z_m,"
     "kinetic_energy_J,porosity,drum_speed_rad_s,drum_revolutions,drum_force_x_N,drum_force_y_N,drum_force_z_N,"
     "drive_torque_N_m,drive_power_W,bed_angular_velocity_rad_s,wall_slip_ratio,filling_angle_deg,fill_fraction,"
-    "repose_deg,critical_wall_friction,wall_friction\n";
+    "repose_deg,critical_wall_friction,wall_friction";
 constexpr const char* frames_header = "frame,time_s,step,stage,particles_file,contacts_file\n";
 
 // Progress on a terminal (one rewritten line) or as periodic log lines.
@@ -74,7 +78,12 @@ struct Outputs {
   CsvFile monitors, frames;
   std::unique_ptr<Hdf5FrameWriter> hdf5;
   std::unique_ptr<PvdSeries> particles_pvd, contacts_pvd;
+  CsvFile granules, bond_events;  // granulation runs (sprays) only
+  std::vector<BondEvent> events;  // bond events not yet written
 };
+
+// A run with sprays writes granules.csv, bond_events.csv and the granulation monitors.
+bool has_sprays(const Scenario& sc) { return !sc.model().sprays.empty(); }
 
 // drive_torque: the torque the motor applies to hold the drum's speed against
 // the bed (minus the bed's torque on the drum about its axis); drive_power =
@@ -83,12 +92,13 @@ void write_monitors(CsvFile& f, const Model& model, const State& s, const Monito
   const double speed = model.drum ? model.drum->speed.speed_at(s.time - model.stage_start) : 0.0;
   f.print(
       "{:.9e},{},{},{},{:.9e},{:.9e},{:.12e},{:.12e},{:.12e},{:.9e},{:.6f},{:.9e},{:.9e},{:.9e},"
-      "{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f}\n",
+      "{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f}",
       s.time, s.progress.stage, m.particle_contacts, m.wall_contacts, m.mean_speed, m.max_speed, m.centre_of_mass.x,
       m.centre_of_mass.y, m.centre_of_mass.z, m.kinetic_energy, m.porosity, speed,
       s.drum_angle / (2.0 * std::numbers::pi), m.drum_force.x, m.drum_force.y, m.drum_force.z, -m.drum_axial_torque,
       -m.drum_axial_torque * speed, m.slip.bed_angular_velocity, m.slip.wall_slip_ratio, m.slip.filling_angle_deg,
       m.slip.fill_fraction, m.slip.repose_deg, m.slip.critical_wall_friction, m.slip.wall_friction);
+  f.write(model.sprays.empty() ? "\n" : granulation_monitor_values(model, s) + "\n");
 }
 
 void write_frame(Outputs& o, const Scenario& sc, const Model& model, State& s, const fs::path& dir) {
@@ -102,12 +112,15 @@ void write_frame(Outputs& o, const Scenario& sc, const Model& model, State& s, c
     o.contacts_pvd->add(s.time, dir / cf);
   }
   if (o.hdf5) o.hdf5->write_frame(model, s, contacts, sc.stages[s.progress.stage].name);
+  if (o.granules) o.granules.write(granules_csv_row(s.time, find_granules(model, s), s.particles));
   o.frames.print("{},{:.17g},{},{},{},{}\n", k, s.time, s.step, s.progress.stage, sc.write_vtk ? pf : "",
              sc.write_vtk ? cf : "");
   ++s.progress.frames;
 }
 
-void save_checkpoint(Outputs& o, State& s, const fs::path& path) {
+// The lengths of the CSV outputs go into the state, so that a resume cuts
+// them back to this instant.
+void record_output_lengths(Outputs& o, State& s) {
   int64_t rec[3];
   if (o.records) o.records->offsets(rec);
   else rec[0] = rec[1] = rec[2] = -1;
@@ -116,6 +129,12 @@ void save_checkpoint(Outputs& o, State& s, const fs::path& path) {
   s.progress.output_bytes[2] = rec[2];
   s.progress.output_bytes[3] = o.monitors.flush_and_tell();
   s.progress.output_bytes[4] = o.frames.flush_and_tell();
+  s.progress.output_bytes[5] = o.granules ? o.granules.flush_and_tell() : -1;
+  s.progress.output_bytes[6] = o.bond_events ? o.bond_events.flush_and_tell() : -1;
+}
+
+void save_checkpoint(Outputs& o, State& s, const fs::path& path) {
+  record_output_lengths(o, s);
   write_checkpoint(path, s);
 }
 
@@ -133,7 +152,12 @@ void open_outputs(Outputs& o, const Scenario& sc, const State& s, const fs::path
   if (!sc.record.empty())
     o.records = std::make_unique<CsvRecorder>(dir.string(), sc.record.particles, sc.record.contacts,
                                               sc.record.wall_contacts, s, at);
-  o.monitors = CsvFile((dir / "monitors.csv").string(), monitors_header, resume ? at[3] : -1);
+  const std::string extra = has_sprays(sc) ? granulation_monitor_header(sc.model()) : "";
+  o.monitors = CsvFile((dir / "monitors.csv").string(), std::string(monitors_header) + extra + "\n", resume ? at[3] : -1);
+  if (has_sprays(sc)) {
+    o.granules = CsvFile((dir / "granules.csv").string(), granules_csv_header(), resume ? at[5] : -1);
+    o.bond_events = CsvFile((dir / "bond_events.csv").string(), bond_events_csv_header(), resume ? at[6] : -1);
+  }
   o.frames = CsvFile((dir / "frames.csv").string(), frames_header, resume ? at[4] : -1);
   std::error_code made;
   fs::create_directories(dir / "frames", made);
@@ -175,6 +199,8 @@ int64_t steps_to_next_event(const StageSpec& st, int64_t step, int64_t cap) {
 void run_stages(const Scenario& sc, State& s, const fs::path& dir, const RunnerOptions& opt, bool resume) {
   Outputs out;
   open_outputs(out, sc, s, dir, resume);
+  // A checkpoint of the start: a run killed at any later instant can resume.
+  if (!resume) save_checkpoint(out, s, dir / "checkpoint.bin");
   const int64_t total = sc.total_steps();
   int64_t done_before = 0;
   for (int32_t k = 0; k < s.progress.stage; ++k) done_before += sc.stages[k].steps;
@@ -182,6 +208,7 @@ void run_stages(const Scenario& sc, State& s, const fs::path& dir, const RunnerO
   progress.start_at(done_before + s.progress.stage_step);
 
   const fs::path checkpoint = dir / "checkpoint.bin";
+  int64_t budget = opt.max_steps > 0 ? opt.max_steps : std::numeric_limits<int64_t>::max();  // --max-steps
   for (; s.progress.stage < static_cast<int32_t>(sc.stages.size()); ++s.progress.stage) {
     const StageSpec& st = sc.stages[s.progress.stage];
     Model model = st.model;
@@ -194,8 +221,22 @@ void run_stages(const Scenario& sc, State& s, const fs::path& dir, const RunnerO
     }
     bool stop = false;
     while (s.progress.stage_step < st.steps && !stop) {
-      const int64_t n = steps_to_next_event(st, s.progress.stage_step, 2000);
-      advance(model, s, n);
+      if (budget == 0) {  // a pause, not an end: the checkpoint is where resume continues
+        save_checkpoint(out, s, checkpoint);
+        progress.finish();
+        if (!opt.quiet)
+          fmt::print("stopped after {} steps (--max-steps) at t = {:.6g} s; continue with 'drumdem resume {}'\n",
+                     opt.max_steps, s.time, dir.string());
+        return;
+      }
+      const int64_t n = steps_to_next_event(st, s.progress.stage_step, std::min<int64_t>(2000, budget));
+      budget -= n;
+      advance_granulation(model, s, n, &out.events);
+      if (!out.events.empty()) {
+        if (out.bond_events) out.bond_events.write(bond_events_csv_rows(out.events));
+        out.events.clear();
+      }
+      kill_point("step");
       const int64_t k = s.progress.stage_step += n;
       if (out.records && due(k, st.output.record_every)) out.records->write(model, s);
       if (due(k, st.output.monitor_every)) {
@@ -222,8 +263,11 @@ void run_stages(const Scenario& sc, State& s, const fs::path& dir, const RunnerO
   s.progress.finished = 1;
   progress.update(s, total, sc.stages.back().name, true);
   progress.finish();
-  save_checkpoint(out, s, checkpoint);
+  // final.chk before the checkpoint that says "finished": a kill between the
+  // two resumes from the previous checkpoint and writes final.chk again.
+  record_output_lengths(out, s);
   write_checkpoint(dir / "final.chk", s);
+  write_checkpoint(checkpoint, s);
 }
 
 void copy_scenario(const std::string& file, const fs::path& dir) {
@@ -303,7 +347,7 @@ void run_scenario(const std::string& file, const RunnerOptions& opt) {
   const auto start = std::chrono::steady_clock::now();
   run_stages(sc, s, dir, opt, false);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (!opt.quiet)
+  if (!opt.quiet && s.progress.finished)  // not after a --max-steps pause
     fmt::print("done: {} steps of {} particles in {:.1f} s ({:.3g} particle-steps/s); outputs in {}\n",
                sc.total_steps(), s.particles.size(), wall,
                wall > 0 ? double(sc.total_steps()) * double(s.particles.size()) / wall : 0.0, dir.string());
@@ -326,7 +370,13 @@ void resume_run(const std::string& directory, const RunnerOptions& opt) {
                             "checkpoint_interval); start it again with 'drumdem run {} --out {} --force'",
                             dir.string(), (dir / "scenario.toml").string(), dir.string()));
   State saved;
-  read_checkpoint(checkpoint, saved);
+  try {
+    read_checkpoint(checkpoint, saved);
+  } catch (const Error& e) {  // a damaged file is never taken: say what can be done instead
+    throw Error(fmt::format("{}; the run cannot resume from it: start it again with 'drumdem run {} --out {} --force' "
+                            "(its stage checkpoints, <stage>.chk, can start a scenario: [initial] checkpoint)",
+                            e.what(), (dir / "scenario.toml").string(), dir.string()));
+  }
   if (saved.run.run_id[0] != id.tag.run_id[0] || saved.run.run_id[1] != id.tag.run_id[1] ||
       saved.run.scenario_hash != id.tag.scenario_hash)
     throw Error(fmt::format("{}: belongs to another run (run id {}; this directory's run is {}); it cannot "
