@@ -54,8 +54,9 @@ sanitize-ci: deps
 
 # libFuzzer targets (clang, ASan + UBSan), each run FUZZ_SECONDS (docs/reliability.md).
 FUZZ_SECONDS ?= 60
+FUZZ_RUNS ?=
 fuzz:
-	FUZZ_SECONDS=$(FUZZ_SECONDS) JOBS=$(JOBS) scripts/fuzz.sh
+	FUZZ_SECONDS=$(FUZZ_SECONDS) FUZZ_RUNS=$(FUZZ_RUNS) JOBS=$(JOBS) scripts/fuzz.sh
 
 bench: build
 	$(BUILD)/drumdem bench

@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # `make fuzz`: build the libFuzzer targets with clang (ASan + UBSan) in
-# FUZZ_BUILD and run each for FUZZ_SECONDS (default 60) on a working copy
+# FUZZ_BUILD and run each for FUZZ_SECONDS (default 60), or until it has
+# executed FUZZ_RUNS inputs when that is set (FUZZ_RUNS=1000000 with a large
+# FUZZ_SECONDS gives the million executions per target of
+# docs/reliability.md), on a working copy
 # of its seed corpus (fuzz/corpus/<target>; the repo's copy is not touched).
 # A crash, leak, timeout or out-of-memory input is left in
 # FUZZ_BUILD/artifacts/<target>/; copy it to fuzz/regressions/<target>/, fix
@@ -12,6 +15,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${FUZZ_BUILD:-build-fuzz}
 seconds=${FUZZ_SECONDS:-60}
+runs=${FUZZ_RUNS:--1}
 jobs=${JOBS:-2}
 targets=("$@")
 (( ${#targets[@]} )) || targets=(scenario checkpoint run_directory)
@@ -29,7 +33,7 @@ for t in "${targets[@]}"; do
   echo "fuzz_$t: $seconds s (log $build/fuzz_$t.log)"
   # -timeout: a unit slower than 20 s is a hang; -rss_limit_mb: 2 GB is out of memory.
   if ! OMP_NUM_THREADS=1 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-      "$build/fuzz/fuzz_$t" "$work" "fuzz/corpus/$t" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 \
+      "$build/fuzz/fuzz_$t" "$work" "fuzz/corpus/$t" -max_total_time="$seconds" -runs="$runs" -timeout=20 -rss_limit_mb=2048 \
       -artifact_prefix="$artifacts" -print_final_stats=1 > "$build/fuzz_$t.log" 2>&1; then
     echo "fuzz_$t FOUND A FAILURE: see $build/fuzz_$t.log and $artifacts" >&2
     status=1

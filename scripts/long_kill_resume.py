@@ -8,10 +8,12 @@ hours on a few cores); it is not part of `make test`.
 
 usage: long_kill_resume.py DRUMDEM [--scenario scenarios/cascading-3d.toml]
            [--every 300] [--threads N] [--duration S] [--checkpoint-interval S]
-           [--work DIR]
+           [--work DIR] [--alongside]
 --duration and --checkpoint-interval rewrite those keys (a shortened form);
 --every is the wall-clock time between kills, s (each kill comes that
-long after the start or resume of the process it kills).
+long after the start or resume of the process it kills). --alongside runs
+the uninterrupted reference at the same time as the killed run (each on
+--threads threads) instead of before it.
 """
 import argparse
 import os
@@ -29,6 +31,12 @@ import kill_anywhere  # noqa: E402
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
+def wait_reference(process, t0):
+    if process.wait() != 0:
+        sys.exit(f"the uninterrupted run exited with status {process.returncode}")
+    print(f"uninterrupted run: {time.time() - t0:.0f} s", flush=True)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("drumdem")
@@ -38,6 +46,7 @@ def main():
     ap.add_argument("--duration", type=float, default=None)
     ap.add_argument("--checkpoint-interval", type=float, default=None)
     ap.add_argument("--work", default=None)
+    ap.add_argument("--alongside", action="store_true")
     args = ap.parse_args()
     binary = os.path.abspath(args.drumdem)
     work = args.work or tempfile.mkdtemp(prefix="drumdem-long-")
@@ -58,8 +67,9 @@ def main():
     for d in (ref, run):
         shutil.rmtree(d, ignore_errors=True)
     t0 = time.time()
-    subprocess.run([binary, "run", scenario, "--out", ref, *common], check=True, env=env)
-    print(f"uninterrupted run: {time.time() - t0:.0f} s")
+    reference = subprocess.Popen([binary, "run", scenario, "--out", ref, *common], env=env)
+    if not args.alongside:
+        wait_reference(reference, t0)
 
     kills, t0 = 0, time.time()
     cmd = [binary, "run", scenario, "--out", run, *common]
@@ -77,7 +87,9 @@ def main():
         if status != 0:
             sys.exit(f"{' '.join(cmd)} exited with status {status}")
         break
-    print(f"killed and resumed run: {kills} kills, {time.time() - t0:.0f} s")
+    print(f"killed and resumed run: {kills} kills, {time.time() - t0:.0f} s", flush=True)
+    if args.alongside:
+        wait_reference(reference, t0)
     why = kill_anywhere.compare(ref, run)
     print("identical to the uninterrupted run" if not why else f"FAIL: {why}")
     if not args.work and not why:
