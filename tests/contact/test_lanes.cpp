@@ -2,16 +2,16 @@
 // evaluated alone (core/lanes.hpp, contact/pair_force.hpp).
 #include <gtest/gtest.h>
 
-#include <cstring>
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "contact/pair_force.hpp"
 #include "model/model.hpp"
+#include "support/lane_drive.hpp"
 
 namespace drumdem {
 namespace {
-
-bool same_bits(const ContactHistory& a, const ContactHistory& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 TEST(Lanes, CubeRootSameBitsAsScalar) {
   std::mt19937_64 rng(3);
@@ -29,56 +29,18 @@ TEST(Lanes, CubeRootSameBitsAsScalar) {
 // groups of them evaluated in lanes match one-at-a-time, every step, bit for bit.
 TEST(Lanes, MindlinDeresiewiczGroupsSameBitsAsOneAtATime) {
   const Material glass{"glass", 70e9, 0.25, 2500}, steel{"steel", 210e9, 0.3, 7800};
-  const PairParams params[2] = {
-      make_pair_params(glass, glass, laws_of<Thornton1997, MindlinDeresiewicz>, 0.35, 0.1, 1.2e8),
-      make_pair_params(glass, steel, laws_of<Hertz, MindlinDeresiewicz>, 0.8, 0.3, 0.0)};
-  constexpr int kContacts = 64;
-  std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> sym(-1.0, 1.0);
-  ContactHistory alone[kContacts], paired[kContacts];
-  double overlap[kContacts];
-  for (int c = 0; c < kContacts; ++c) overlap[c] = 1e-7 * (1.0 + c % 5);
-  const double dt = 1e-7, radius = 1e-3, mass = 1e-5;
+  test::LaneDrive d;
+  d.params = {make_pair_params(glass, glass, laws_of<Thornton1997, MindlinDeresiewicz>, 0.35, 0.1, 1.2e8),
+              make_pair_params(glass, steel, laws_of<Hertz, MindlinDeresiewicz>, 0.8, 0.3, 0.0)};
+  d.contacts = 64;
+  d.fast_slip_speed = 5.0;
+  d.first_overlap = [](int c) { return 1e-7 * (1.0 + c % 5); };
+  d.walk = [](const PairParams&, double overlap, double u) { return std::max(1e-9, overlap * (1.0 + 0.05 * u)); };
   int slid = 0, reversed = 0;
-  static_assert(kContacts % kLanes == 0);
-  for (int step = 0; step < 3000; ++step) {
-    MdBatch batches[kContacts / kLanes], copies[kContacts / kLanes];
-    PairOutput out_paired[kContacts], out_alone[kContacts];
-    for (int c = 0; c < kContacts; ++c) {
-      overlap[c] = std::max(1e-9, overlap[c] * (1.0 + 0.05 * sym(rng)));
-      const double tilt = 0.01 * sym(rng);
-      ContactGeometry g;
-      g.normal = {tilt, std::sqrt(1.0 - tilt * tilt), 0.0};
-      g.overlap = overlap[c];
-      // Tangential speeds from stuck to well past sliding, changing sign.
-      const double scale = (c % 4 == 0) ? 5.0 : 0.01;
-      g.relative_velocity = {scale * sym(rng), 0.1 * sym(rng), scale * sym(rng)};
-      g.effective_radius = radius;
-      g.effective_mass = mass;
-      const PairParams& p = params[c % 2];
-      // The same normal step on both copies, then the tangential part.
-      const NormalStep a =
-          p.laws.normal == law_id<Hertz> ? Hertz::step(p, g, alone[c]) : Thornton1997::step(p, g, alone[c]);
-      const NormalStep b =
-          p.laws.normal == law_id<Hertz> ? Hertz::step(p, g, paired[c]) : Thornton1997::step(p, g, paired[c]);
-      ASSERT_EQ(std::memcmp(&a, &b, sizeof a), 0);
-      batches[c / kLanes].add(p, paired[c], out_paired[c], g.normal, g.relative_velocity, g.effective_mass, b);
-      copies[c / kLanes].add(p, alone[c], out_alone[c], g.normal, g.relative_velocity, g.effective_mass, a);
-    }
-    for (int g = 0; g < kContacts / kLanes; ++g) {
-      md_contact_batch(batches[g], dt);
-      for (int l = 0; l < kLanes; ++l) {
-        const int c = g * kLanes + l;
-        md_contact_lane(copies[g], l, dt);
-        ASSERT_EQ(std::memcmp(&out_paired[c], &out_alone[c], sizeof(PairOutput)), 0) << "contact " << c << " step " << step;
-        ASSERT_TRUE(same_bits(paired[c], alone[c])) << "contact " << c << " step " << step;
-      }
-    }
-    for (int c = 0; c < kContacts; ++c) {
-      slid += alone[c].sliding;
-      reversed += alone[c].path == 1;
-    }
-  }
+  test::drive_lanes_against_one_at_a_time(d, 11, [&](int, const ContactHistory& h) {
+    slid += h.sliding;
+    reversed += h.path == 1;
+  });
   // The drive visited sliding and unloading, not only sticking.
   EXPECT_GT(slid, 1000);
   EXPECT_GT(reversed, 1000);

@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "scenario/scenario.hpp"
 #include "state/contact_history.hpp"
+#include "support/scenario_texts.hpp"
 #include "support/scenes.hpp"
 
 namespace drumdem {
@@ -110,30 +111,8 @@ TEST(LawRegistry, PairParamsTakeOnlyDeclaredParameters) {
   EXPECT_EQ(undamped.yield_pressure, 1e8);
 }
 
-const std::string scene = R"([simulation]
-dimension = 3
-duration = 1.0e-6
-time_step = 1.0e-9
-gravity = [0.0, 0.0, 0.0]
-
-[[material]]
-name = "glass"
-youngs_modulus = 70.0e9
-poisson_ratio = 0.3
-density = 2650.0
-
-[[contact]]
-materials = ["glass", "glass"]
-CONTACT
-
-[[particle]]
-position = [0.0, 0.0, 0.0]
-radius = 1.0e-3
-material = "glass"
-)";
-
 std::string with_contact(const std::string& keys) {
-  std::string s = scene;
+  std::string s = test::glass_sphere;
   return s.replace(s.find("CONTACT"), 7, keys);
 }
 

@@ -7,11 +7,11 @@
 // one contact at a time.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
-#include <cstring>
-#include <random>
 
 #include "contact/pair_force.hpp"
+#include "support/lane_drive.hpp"
 #include "support/scenes.hpp"
 
 namespace drumdem::test {
@@ -115,62 +115,30 @@ TEST(ThorntonAdhesive, PeelingAboveTheSlidingForceFallsToIt) {
   EXPECT_LT(relative_error(s.peel_displacement, tc / s.stiffness), 0.01);  // the spring ran on to T_C first
 }
 
-bool same_bits(const ContactHistory& a, const ContactHistory& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
-
 // Adhesive contacts (two surface energies), driven in and out of tension and
 // sheared from stuck to sliding, with dry Mindlin-Deresiewicz ones in the
 // same batches: lanes and one at a time agree bit for bit every step.
 TEST(ThorntonAdhesive, LanesSameBitsAsOneAtATime) {
   const Material s = soft(), hard{"hard", 3e8, 0.25, 2500};
-  const PairParams params[3] = {adhesive_params(0.4), adhesive_params(0.8, 0.05),
-                                make_pair_params(s, hard, laws_of<Hertz, MindlinDeresiewicz>, 0.3, 0.2, 0.0)};
-  constexpr int kContacts = 48;
-  static_assert(kContacts % kLanes == 0);
-  std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> sym(-1.0, 1.0);
-  ContactHistory alone[kContacts], paired[kContacts];
-  double overlap[kContacts];
-  for (int c = 0; c < kContacts; ++c) overlap[c] = 1e-7 * (1.0 + c % 3);
-  const double dt = 1e-7;
+  LaneDrive d;
+  d.params = {adhesive_params(0.4), adhesive_params(0.8, 0.05),
+              make_pair_params(s, hard, laws_of<Hertz, MindlinDeresiewicz>, 0.3, 0.2, 0.0)};
+  d.contacts = 48;
+  d.effective_radius = kRstar;
+  d.effective_mass = 1e-6;
+  d.fast_slip_speed = 2.0;
+  d.first_overlap = [](int c) { return 1e-7 * (1.0 + c % 3); };
+  // Adhesive contacts wander into tension (down to -5e-8 m, inside delta_f), dry ones stay touching.
+  d.walk = [](const PairParams& p, double overlap, double u) {
+    return std::clamp(overlap + 4e-9 * u, p.laws.normal == law_id<Jkr> ? -5e-8 : 1e-9, 4e-7);
+  };
   int peeling = 0, peeled = 0, slid = 0;
-  for (int step = 0; step < 3000; ++step) {
-    MdBatch batches[kContacts / kLanes], copies[kContacts / kLanes];
-    PairOutput out_paired[kContacts], out_alone[kContacts];
-    for (int c = 0; c < kContacts; ++c) {
-      const PairParams& p = params[c % 3];
-      // Adhesive contacts wander into tension (down to -5e-8 m, inside delta_f), dry ones stay touching.
-      overlap[c] = std::clamp(overlap[c] + 4e-9 * sym(rng), p.laws.normal == law_id<Jkr> ? -5e-8 : 1e-9, 4e-7);
-      const double tilt = 0.01 * sym(rng);
-      ContactGeometry g;
-      g.normal = {tilt, std::sqrt(1.0 - tilt * tilt), 0.0};
-      g.overlap = overlap[c];
-      const double scale = (c % 4 == 0) ? 2.0 : 0.01;
-      g.relative_velocity = {scale * sym(rng), 0.1 * sym(rng), scale * sym(rng)};
-      g.effective_radius = kRstar;
-      g.effective_mass = 1e-6;
-      const NormalStep a = p.laws.normal == law_id<Jkr> ? Jkr::step(p, g, alone[c]) : Hertz::step(p, g, alone[c]);
-      const NormalStep b = p.laws.normal == law_id<Jkr> ? Jkr::step(p, g, paired[c]) : Hertz::step(p, g, paired[c]);
-      ASSERT_EQ(std::memcmp(&a, &b, sizeof a), 0);
-      batches[c / kLanes].add(p, paired[c], out_paired[c], g.normal, g.relative_velocity, g.effective_mass, b);
-      copies[c / kLanes].add(p, alone[c], out_alone[c], g.normal, g.relative_velocity, g.effective_mass, a);
-    }
-    for (int g = 0; g < kContacts / kLanes; ++g) {
-      md_contact_batch(batches[g], dt);
-      for (int l = 0; l < kLanes; ++l) {
-        const int c = g * kLanes + l;
-        md_contact_lane(copies[g], l, dt);
-        ASSERT_EQ(std::memcmp(&out_paired[c], &out_alone[c], sizeof(PairOutput)), 0)
-            << "contact " << c << " step " << step;
-        ASSERT_TRUE(same_bits(paired[c], alone[c])) << "contact " << c << " step " << step;
-      }
-    }
-    for (int c = 0; c < kContacts; ++c) {
-      if (c % 3 == 2) continue;
-      peeling += alone[c].sliding < 2;
-      peeled += alone[c].sliding >= 2;
-      slid += alone[c].sliding == 3;
-    }
-  }
+  drive_lanes_against_one_at_a_time(d, 5, [&](int c, const ContactHistory& h) {
+    if (c % 3 == 2) return;
+    peeling += h.sliding < 2;
+    peeled += h.sliding >= 2;
+    slid += h.sliding == 3;
+  });
   std::printf("contact-steps peeling %d, peeled %d, sliding %d\n", peeling, peeled, slid);
   EXPECT_GT(peeling, 100);
   EXPECT_GT(peeled, 1000);

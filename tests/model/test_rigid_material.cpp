@@ -55,42 +55,8 @@ TEST(RigidMaterial, SphereOnRigidPlaneHasTheSpheresStiffnessAlone) {
   }
 }
 
-const std::string kWalled = R"([simulation]
-dimension = 3
-duration = 1.0e-6
-time_step = 1.0e-9
-gravity = [0.0, 0.0, 0.0]
-
-[[material]]
-name = "glass"
-youngs_modulus = 70.0e9
-poisson_ratio = 0.3
-density = 2650.0
-
-[[material]]
-name = "floor"
-rigid = true
-
-[[contact]]
-materials = ["glass", "glass"]
-friction = 0.3
-
-[[contact]]
-materials = ["glass", "floor"]
-friction = 0.3
-
-[[wall]]
-point = [0.0, 0.0, 0.0]
-normal = [0.0, 1.0, 0.0]
-material = "floor"
-
-[[particle]]
-position = [0.0, 0.002, 0.0]
-radius = 1.0e-3
-material = "glass"
-)";
-
 TEST(RigidMaterial, ParsedForWallsOnly) {
+  const std::string kWalled = glass_sphere_on_rigid_floor();
   const Scenario sc = parse_scenario(kWalled, "w.toml");
   const Model& m = sc.model();
   EXPECT_TRUE(m.materials[1].rigid);

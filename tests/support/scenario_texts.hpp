@@ -1,4 +1,4 @@
-// Scenario texts shared by the scenario and granulation tests, with helpers to
+// Scenario texts shared by the scenario, contact-law and granulation tests, with helpers to
 // edit them and to check the one-line FILE:LINE: key errors of bad input.
 #pragma once
 #include <gtest/gtest.h>
@@ -116,12 +116,45 @@ duration = 0.01
 drum_speed = 10.0
 )";
 
+// One glass sphere at rest in free space, no gravity; CONTACT stands for the
+// keys of its glass-glass [[contact]] (the law registry's tests fill it in).
+inline const std::string glass_sphere = R"([simulation]
+dimension = 3
+duration = 1.0e-6
+time_step = 1.0e-9
+gravity = [0.0, 0.0, 0.0]
+
+[[material]]
+name = "glass"
+youngs_modulus = 70.0e9
+poisson_ratio = 0.3
+density = 2650.0
+
+[[contact]]
+materials = ["glass", "glass"]
+CONTACT
+
+[[particle]]
+position = [0.0, 0.0, 0.0]
+radius = 1.0e-3
+material = "glass"
+)";
+
 // `text` with the first `from` replaced by `to` (the test fails if `from` is absent).
 inline std::string edited(std::string text, const std::string& from, const std::string& to) {
   const size_t at = text.find(from);
   EXPECT_NE(at, std::string::npos) << from;
   if (at == std::string::npos) return text;
   return text.replace(at, from.size(), to);
+}
+
+// glass_sphere 2 mm above a plane wall of a rigid material ("floor").
+inline std::string glass_sphere_on_rigid_floor() {
+  std::string text = edited(glass_sphere, "[[contact]]", "[[material]]\nname = \"floor\"\nrigid = true\n\n[[contact]]");
+  text = edited(text, "CONTACT",
+                "friction = 0.3\n\n[[contact]]\nmaterials = [\"glass\", \"floor\"]\nfriction = 0.3\n\n"
+                "[[wall]]\npoint = [0.0, 0.0, 0.0]\nnormal = [0.0, 1.0, 0.0]\nmaterial = \"floor\"");
+  return edited(text, "position = [0.0, 0.0, 0.0]", "position = [0.0, 0.002, 0.0]");
 }
 
 // Line (1-based) of the first occurrence of `fragment` in `text`.
