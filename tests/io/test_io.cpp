@@ -6,7 +6,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -18,7 +17,6 @@
 #include "io/contacts.hpp"
 #include "io/hdf5_frames.hpp"
 #include "io/vtk.hpp"
-#include "model/time_step.hpp"
 #include "sim/step.hpp"
 
 namespace drumdem {
@@ -26,45 +24,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Scene {
-  Model model;
-  State state;
-};
-
-// ~200 spheres (R = 0.9-1.1 mm) on a jittered lattice, random velocities and
-// spins, periodic in x and y, a floor at z = 0, gravity: a dense gas that
-// collides with itself and the floor within a few hundred steps.
-Scene gas() {
-  Scene s;
-  Model& m = s.model;
-  const Material glass{"soft-glass", 1e7, 0.3, 2500};  // Pa, -, kg/m^3
-  m.materials = {glass};
-  m.set_pair(0, 0, make_pair_params(glass, glass, laws_of<Hertz, MindlinDeresiewicz>, 0.5,
-                                    damping_ratio_from_restitution(0.8), 0.0));
-  m.walls.push_back({{0, 0, 0}, {0, 0, 1}, {0, 0, 0}, 0});
-  const int k = 6;
-  const double a = 2.4e-3;  // lattice spacing, m
-  m.domain.periodic = {true, true, false};
-  m.domain.lower = {0, 0, 0};
-  m.domain.upper = {k * a, k * a, 0.05};
-  m.gravity = {0, 0, -9.81};
-  m.time_step = 0.2 * rayleigh_time_step(glass, 0.9e-3);
-  m.skin = 0.2e-3;
-
-  std::mt19937_64 rng(12345);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (int iz = 0; iz < k; ++iz)
-    for (int iy = 0; iy < k; ++iy)
-      for (int ix = 0; ix < k && s.state.particles.size() < 200; ++ix) {
-        const Vec3 x{(ix + 0.5) * a + 5e-5 * u(rng), (iy + 0.5) * a + 5e-5 * u(rng),
-                     1.3e-3 + iz * a + 5e-5 * u(rng)};
-        const Vec3 v{0.3 * u(rng), 0.3 * u(rng), 0.3 * u(rng) - 0.2};
-        const Vec3 w{50 * u(rng), 50 * u(rng), 50 * u(rng)};
-        s.state.particles.add(x, v, w, 1e-3 + 1e-4 * u(rng), glass.density, 0);
-      }
-  prepare(m, s.state);
-  return s;
-}
+// The dense periodic gas of tests/support/beds.hpp: it collides with itself
+// and the floor within a few hundred steps.
+using Scene = test::Bed;
+Scene gas() { return test::periodic_gas(); }
 
 fs::path scratch_dir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
