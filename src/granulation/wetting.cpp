@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/threads.hpp"
+
 namespace drumdem {
 
 PeriodicImage periodic_image(const Model& m) {
@@ -112,7 +114,7 @@ void update_wetting(const Model& m, State& s, double dt) {
   for (size_t k = 0; k < ns; ++k)
     if (m.sprays[k].model == WettingModel::depth && m.sprays[k].on(s.time))
       spray_depths(m.sprays[k], image, p, depth[k]);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) num_threads(threads_for(n))
   for (int64_t i = 0; i < n; ++i) {
     int in = -1;
     double best = std::numeric_limits<double>::infinity();

@@ -9,6 +9,7 @@
 
 #include "contact/law_registry.hpp"
 #include "core/periodic.hpp"
+#include "core/threads.hpp"
 
 namespace drumdem {
 namespace {
@@ -157,7 +158,7 @@ void build_reverse_index(PairList& L, size_t n) {
 // per open contact (a full second history array would cost 96 B per slot).
 void carry_open_contacts(PairList& L, int64_t n) {
   L.carry_start.assign(static_cast<size_t>(n) + 1, 0);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) num_threads(threads_for(n))
   for (int64_t i = 0; i < n; ++i) {
     int64_t open = 0;
     for (int64_t s = L.start[i]; s < L.start[i + 1]; ++s) open += L.history[s].max_overlap != 0.0;
@@ -165,7 +166,7 @@ void carry_open_contacts(PairList& L, int64_t n) {
   }
   std::partial_sum(L.carry_start.begin(), L.carry_start.end(), L.carry_start.begin());
   resize_with_margin(L.carry, static_cast<size_t>(L.carry_start[n]));
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) num_threads(threads_for(n))
   for (int64_t i = 0; i < n; ++i) {
     int64_t o = L.carry_start[i];
     for (int64_t s = L.start[i]; s < L.start[i + 1]; ++s)
@@ -228,7 +229,7 @@ void build_pair_list(const Model& model, Particles& p, PairList& L) {
   // One distance pass: each thread finds the partners of a contiguous range
   // of particles into its own buffer (sorted per particle), then, once the
   // offsets are known, copies them into place and carries the history.
-#pragma omp parallel
+#pragma omp parallel num_threads(threads_for(n))
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
     const int64_t lo = n * t / nt, hi = n * (t + 1) / nt;

@@ -8,6 +8,7 @@
 
 #include "boundary/drum.hpp"
 #include "contact/pair_force.hpp"
+#include "core/threads.hpp"
 #include "core/error.hpp"
 #include "core/periodic.hpp"
 #include "neighbor/verlet.hpp"
@@ -287,6 +288,7 @@ void advance(const Model& model, State& s, int64_t steps) {
     derive_wall_active(s);
   if (drum && s.drum_slot.size() != p.size()) assign_drum_slots(model, s);
 
+  const int threads = threads_for(n);
   for (int64_t k = 0; k < steps; ++k) {
     // Semi-implicit global damping (A.34): v' = keep v + dt_eff a; on only in its window of stage time.
     const double stage_time = s.time - model.stage_start;
@@ -308,7 +310,7 @@ void advance(const Model& model, State& s, int64_t steps) {
 
     double t_pairs_done = t1, t_gather = 0.0, t_walls = 0.0;
 
-#pragma omp parallel reduction(max : max_move2) reduction(min : bad, deep)
+#pragma omp parallel num_threads(threads) reduction(max : max_move2) reduction(min : bad, deep)
     {
       const ParticleRange range = thread_range(L, n, omp_get_thread_num(), omp_get_num_threads());
       // Pair forces: each slot's force to the slot, each particle's sum over
