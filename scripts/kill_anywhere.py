@@ -112,6 +112,29 @@ def compare(ref, run):
     return f"trajectory.h5: {why}" if why else ""
 
 
+def complete_lines(path):
+    text = open(path).read()
+    return text.splitlines(keepends=True)[: text.count("\n")]
+
+
+def compare_prefix(ref, run):
+    """A run that stopped cleanly part way (resume --max-steps) against a longer
+    uninterrupted one: every monitor row, frame row, VTK frame and HDF5 frame
+    the run wrote equals the reference's."""
+    for f in ["monitors.csv", "frames.csv"]:
+        a, b = complete_lines(os.path.join(ref, f)), complete_lines(os.path.join(run, f))
+        if len(b) > len(a) or a[: len(b)] != b:
+            return f"{f} differs"
+    for row in complete_lines(os.path.join(run, "frames.csv"))[1:]:
+        for name in row.strip().split(",")[4:6]:
+            if not filecmp.cmp(os.path.join(ref, name), os.path.join(run, name), shallow=False):
+                return f"frame {name} differs"
+    a = h5_frames(os.path.join(ref, "trajectory.h5"))
+    b = h5_frames(os.path.join(run, "trajectory.h5"))
+    why = same_frames({k: a.get(k, {}) for k in b}, b)
+    return f"trajectory.h5: {why}" if why else ""
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("drumdem")

@@ -8,12 +8,16 @@ hours on a few cores); it is not part of `make test`.
 
 usage: long_kill_resume.py DRUMDEM [--scenario scenarios/cascading-3d.toml]
            [--every 300] [--threads N] [--duration S] [--checkpoint-interval S]
-           [--work DIR] [--alongside]
+           [--work DIR] [--alongside] [--wall S]
 --duration and --checkpoint-interval rewrite those keys (a shortened form);
 --every is the wall-clock time between kills, s (each kill comes that
 long after the start or resume of the process it kills). --alongside runs
 the uninterrupted reference at the same time as the killed run (each on
---threads threads) instead of before it.
+--threads threads) instead of before it. --wall ends the killing after S
+seconds even if the run has not finished: the run is killed a last time,
+resumed for --last-steps steps (it stops cleanly with a checkpoint), the
+reference is stopped, and every monitor row and frame the killed run wrote
+is compared with the reference's (kill_anywhere.compare_prefix).
 """
 import argparse
 import os
@@ -47,6 +51,8 @@ def main():
     ap.add_argument("--checkpoint-interval", type=float, default=None)
     ap.add_argument("--work", default=None)
     ap.add_argument("--alongside", action="store_true")
+    ap.add_argument("--wall", type=float, default=None)
+    ap.add_argument("--last-steps", type=int, default=200)
     args = ap.parse_args()
     binary = os.path.abspath(args.drumdem)
     work = args.work or tempfile.mkdtemp(prefix="drumdem-long-")
@@ -73,24 +79,41 @@ def main():
 
     kills, t0 = 0, time.time()
     cmd = [binary, "run", scenario, "--out", run, *common]
+    partial = False
     while True:
         p = subprocess.Popen(cmd, env=env)
+        wait = args.every
+        if partial:
+            wait = None  # the last resume runs its --last-steps to the end
+        elif args.wall is not None:
+            wait = max(1.0, min(wait, t0 + args.wall - time.time()))
         try:
-            status = p.wait(timeout=args.every)
+            status = p.wait(timeout=wait)
         except subprocess.TimeoutExpired:
             p.send_signal(signal.SIGKILL)
             p.wait()
             kills += 1
             print(f"kill {kills} at {time.time() - t0:.0f} s", flush=True)
             cmd = [binary, "resume", run, *common]
+            if args.wall is not None and time.time() >= t0 + args.wall:
+                cmd += ["--max-steps", str(args.last_steps)]
+                partial = True
             continue
         if status != 0:
             sys.exit(f"{' '.join(cmd)} exited with status {status}")
         break
     print(f"killed and resumed run: {kills} kills, {time.time() - t0:.0f} s", flush=True)
-    if args.alongside:
+    if partial and reference.poll() is None:
+        reference.send_signal(signal.SIGKILL)
+        reference.wait()
+        print("uninterrupted run stopped (it had gone further than the killed one)", flush=True)
+    elif args.alongside or partial:
         wait_reference(reference, t0)
-    why = kill_anywhere.compare(ref, run)
+    why = kill_anywhere.compare_prefix(ref, run) if partial else kill_anywhere.compare(ref, run)
+    if partial:
+        frames = len(kill_anywhere.complete_lines(os.path.join(run, "frames.csv"))) - 1
+        rows = len(kill_anywhere.complete_lines(os.path.join(run, "monitors.csv"))) - 1
+        print(f"compared the {frames} frames and {rows} monitor rows the killed run wrote", flush=True)
     print("identical to the uninterrupted run" if not why else f"FAIL: {why}")
     if not args.work and not why:
         shutil.rmtree(work, ignore_errors=True)
