@@ -5,6 +5,7 @@
 #include <limits>
 #include <numbers>
 
+#include "contact/law_registry.hpp"
 #include "granulation/wetting.hpp"
 
 namespace drumdem {
@@ -21,6 +22,19 @@ void contact_of(const PeriodicImage& image, const Particles& p, const PairList& 
   // output.force is the force on i; the normal n points from i to j, so a
   // repulsive force on i is along -n.
   normal_force = dist > 0.0 ? -dot(L.output[sl].force, d) / dist : 0.0;
+}
+
+// The bond's energy becomes its contact's own surface energy (JKR): the
+// contact then pulls with N_c = 3 pi gamma_d R* and separates at the JKR
+// overlap of gamma_d from the next step on. A contact never falls below its
+// pair's dry surface energy (a barely wet bond does not weaken a cohesive
+// pair). The model builder has raised the pair's max_surface_energy to
+// max_bond_energy, so the neighbour list keeps the pair listed until then.
+void pull_through_contact(const Model& m, const Particles& p, PairList& L, int64_t sl, const Bond& b) {
+  const PairParams& pp = m.pair(p.material[b.i], p.material[b.j]);
+  if (!has_surface_energy(pp)) return;  // a model built without the scenario's check: bookkeeping only
+  const double energy = std::max(b.energy, pp.surface_energy);
+  L.history[sl].surface_energy = std::min(energy, pp.max_surface_energy);
 }
 
 double drum_angle_of(const Model& m, Vec3 x) {
@@ -91,6 +105,7 @@ void update_bonds(const Model& m, State& s, double dt, std::vector<BondEvent>* e
     }
     b.age += dt;
     b.energy = bond_energy(b);
+    pull_through_contact(m, p, L, sl, b);
     Vec3 point;
     contact_of(image, p, L, sl, b.i, b.j, point, b.normal_force);
     s.bonds[kept++] = b;
@@ -124,6 +139,7 @@ void update_bonds(const Model& m, State& s, double dt, std::vector<BondEvent>* e
     const int64_t sl = L.find(b.i, b.j);
     Vec3 point;
     contact_of(image, p, L, sl, b.i, b.j, point, b.normal_force);
+    pull_through_contact(m, p, L, sl, b);
     event(true, b, point, b.normal_force);
   }
   const size_t old = s.bonds.size();

@@ -4,6 +4,7 @@
 // State::wetting, the bonds in State::bonds (granulation/).
 #pragma once
 #include <cmath>
+#include <vector>
 
 #include "core/vec3.hpp"
 
@@ -34,5 +35,19 @@ struct Spray {
   double slant() const { return height / std::cos(0.5 * cone_angle); }
   bool on(double time) const { return time >= start && time < stop; }
 };
+
+// The largest surface energy a bond between particles wetted by `sprays`
+// can reach, J/m^2 (0 without sprays): a particle holds at most gamma_wmax
+// in a zone (eqs 6.1, 6.8) and at most 2 gamma_wmax while drying (eq 6.4 at
+// t_so = 0), so gamma_pair <= 2 max gamma_wmax; eq 6.6 raises a bond to
+// gamma_pair d_fac, d_fac a mean over the wet particles <= max d_fac.
+inline double max_bond_energy(const std::vector<Spray>& sprays) {
+  double energy = 0.0, factor = 1.0;
+  for (const Spray& sp : sprays) {
+    energy = sp.max_energy > energy ? sp.max_energy : energy;
+    factor = sp.dry_out_factor > factor ? sp.dry_out_factor : factor;
+  }
+  return 2.0 * energy * factor;
+}
 
 }  // namespace drumdem

@@ -424,6 +424,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file, State*
     if (sc.state.particles.size() == 0) root.fail("particle", "or [fill] is required: the run has no particles");
   }
   check_pairs_defined(root, m, sc.state, defined, particle_lines, wall_lines);
+  scenario_sections::check_spray_bonds(root, m, sc.state.particles);
 
   // Time step: a fraction of the Rayleigh critical step (A.48-A.49), or given.
   const Particles& p = sc.state.particles;

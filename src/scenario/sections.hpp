@@ -28,6 +28,11 @@ void read_drum(const TableReader& root, Model& m);
 void read_fill(const TableReader& root, const Model& m, State& s, std::vector<int>& lines);
 // [[spray]] tables into m.sprays (spray_sections.cpp); after read_drum (a source must lie in the drum).
 void read_sprays(const TableReader& root, Model& m);
+// With sprays: each [[contact]] between particle materials must be JKR (a
+// bond's energy is its contact's surface energy; else a FILE:LINE: normal
+// error), and its max_surface_energy is raised to max_bond_energy (after the
+// particles exist, before the stages copy the model).
+void check_spray_bonds(const TableReader& root, Model& m, const Particles& particles);
 // [[contact]] tables into m.pair_params (contact_sections.cpp); defined[a * n + b]
 // marks the pairs given one.
 void read_contacts(const TableReader& root, Model& m, std::vector<bool>& defined);

@@ -1,9 +1,11 @@
 // [[spray]] tables: spray zones of a granulation run (thesis 6.2, 6.2.4,
 // Table 6.2; docs/scenario-format.md).
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <numbers>
 
+#include "contact/law_registry.hpp"
 #include "scenario/sections.hpp"
 
 namespace drumdem::scenario_sections {
@@ -88,6 +90,33 @@ void read_sprays(const TableReader& root, Model& m) {
     }
     check_source_in_drum(t, m, sp);
     m.sprays.push_back(sp);
+  }
+}
+
+void check_spray_bonds(const TableReader& root, Model& m, const Particles& particles) {
+  if (m.sprays.empty()) return;
+  const size_t nm = m.materials.size();
+  std::vector<bool> present(nm, false);
+  for (size_t i = 0; i < particles.size(); ++i) present[particles.material[i]] = true;
+  const auto sprays = tables_of(root, "spray");
+  const double reach = max_bond_energy(m.sprays);
+  for (const auto& t : tables_of(root, "contact")) {
+    const toml::array* pair = t.array("materials");
+    const int a = m.material_index(pair->get(0)->as_string()->get());
+    const int b = m.material_index(pair->get(1)->as_string()->get());
+    if (!present[a] || !present[b]) continue;  // not a pair of particles: no bond forms there
+    PairParams p = m.pair(a, b);
+    if (!has_surface_energy(p))
+      t.fail("normal",
+             fmt::format("is \"{}\", but the [[spray]] at line {} wets particles of '{}' and '{}', whose bonds "
+                         "pull through this contact's surface energy: set normal = \"jkr\" with "
+                         "surface_energy = the dry value (0: dry particles do not stick)",
+                         law_info(LawSlot::normal, p.laws.normal).name, sprays.front().line(), m.materials[a].name,
+                         m.materials[b].name));
+    // The neighbour list keeps a bonded pair listed until it separates at
+    // the JKR overlap of the strongest bond (contact/law_registry.hpp).
+    p.max_surface_energy = std::max({p.max_surface_energy, p.surface_energy, reach});
+    m.set_pair(a, b, p);
   }
 }
 

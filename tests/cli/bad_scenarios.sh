@@ -174,6 +174,12 @@ sed -e '/^\[fill\]/,/^seed/d' good.toml > coincident.toml
 for _ in $(seq 20000); do printf '[[particle]]\nposition = [0.0, 0.0, 0.0]\nradius = 0.002\nmaterial = "glass"\n'; done >> coincident.toml
 VLIMIT=2000000 expect_error coincident coincident.toml "[[particle]] 0 overlaps [[particle]] 1"
 
+# A spray over particles whose contact is not JKR: a bond's energy would pull nothing.
+cp good.toml spray_not_jkr.toml
+printf '\n[[spray]]\nsource = [0.0, 0.03, 0.0]\ncone_angle = 80.0\nheight = 0.02\nmax_energy = 1.0\ndry_out_factor = 5.0\nmax_dry_time = 0.157\n' >> spray_not_jkr.toml
+expect_error spray_not_jkr spray_not_jkr.toml "spray_not_jkr.toml:$(line_of spray_not_jkr.toml '^normal = "hertz"'): key 'contact[0].normal'" \
+  'set normal = "jkr"' "[[spray]] at line $(line_of spray_not_jkr.toml '^\[\[spray\]\]')"
+
 # Not a scenario file.
 mkdir -p a_directory
 expect_error scenario_directory a_directory "a_directory: is a directory, not a scenario file"

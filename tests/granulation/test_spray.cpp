@@ -19,20 +19,7 @@ namespace {
 
 constexpr double deg = std::numbers::pi / 180.0;
 
-// The Table 6.2 spray, with the source 2 mm above the capped drum's axis.
-const std::string spray_table = R"(
-[[spray]]
-source = [0.0, 0.002, 0.002]
-tilt = 50.0
-cone_angle = 80.0
-height = 0.0075
-max_energy = 1.0
-dry_out_factor = 5.0
-max_dry_time = 0.157
-start = 0.4
-)";
-
-std::string with_spray(const std::string& table = spray_table) { return test::capped_drum + table; }
+std::string with_spray(const std::string& table = test::table62_spray) { return test::wet_capped_drum(table); }
 
 void expect_spray_error(const std::string& from, const std::string& to, std::initializer_list<std::string> fragments) {
   const std::string text = test::edited(with_spray(), from, to);

@@ -147,4 +147,48 @@ inline void expect_scenario_error(const std::string& text, const std::string& fi
   }
 }
 
+// The Table 6.2 spray (Bhimji 2009), with the source 2 mm above the capped
+// drum's axis, switched on at 0.4 s.
+inline const std::string table62_spray = R"(
+[[spray]]
+source = [0.0, 0.002, 0.002]
+tilt = 50.0
+cone_angle = 80.0
+height = 0.0075
+max_energy = 1.0
+dry_out_factor = 5.0
+max_dry_time = 0.157
+start = 0.4
+)";
+
+// capped_drum with the glass beads' contact made JKR (dry: surface energy 0)
+// with Thornton's adhesive friction, as a spray needs (a bond pulls through
+// its contact's surface energy), and `spray` appended.
+inline std::string wet_capped_drum(const std::string& spray = table62_spray) {
+  return edited(capped_drum, "materials = [\"glass\", \"glass\"]\nfriction = 0.35",
+                "materials = [\"glass\", \"glass\"]\nnormal = \"jkr\"\nsurface_energy = 0.0\n"
+                "tangential = \"thornton_adhesive\"\nfriction = 0.35") +
+         spray;
+}
+
+// periodic_slice with JKR beads (dry: surface energy 0) and Thornton's
+// adhesive friction under a spray on from the start, straight down over the
+// whole bed: the beads wet as they fall and bond where they land.
+inline std::string wet_periodic_slice() {
+  return edited(periodic_slice, "normal = \"thornton\"\nyield_pressure = 3.0e28\ntangential = \"mindlin_deresiewicz\"",
+                "normal = \"jkr\"\nsurface_energy = 0.0\ntangential = \"thornton_adhesive\"") +
+         R"(
+[[spray]]
+source = [0.0081, 0.0140, 0.0015]
+axis = [0.0, -1.0, 0.0]
+cone_angle = 120.0
+height = 0.012
+max_energy = 1.0
+dry_out_factor = 5.0
+max_dry_time = 0.157
+wetting_time = 1e-3
+bond_drying_time = 0.01
+)";
+}
+
 }  // namespace drumdem::test
