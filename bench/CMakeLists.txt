@@ -20,3 +20,6 @@ target_compile_definitions(drumdem_drum_scene PRIVATE DRUMDEM_SCENE_CACHE_DIR="$
 # Wet (JKR + Thornton 1991) against dry contact laws on the same bed (bench/wet_vs_dry.sh).
 add_executable(drumdem_wet_vs_dry wet_vs_dry.cpp)
 target_link_libraries(drumdem_wet_vs_dry PRIVATE drumdem_scenes)
+# A wet turning granulator bed (a run's checkpoint) against the same bed dry (bench/granulator_wet_vs_dry.sh).
+add_executable(drumdem_granulator_wet_vs_dry granulator_wet_vs_dry.cpp)
+target_link_libraries(drumdem_granulator_wet_vs_dry PRIVATE drumdem_scenario drumdem_granulation)
