@@ -21,8 +21,10 @@ struct CellGrid {
   int64_t cells() const { return int64_t(count[0]) * count[1] * count[2]; }
   int64_t index(int ix, int iy, int iz) const { return (int64_t(iz) * count[1] + iy) * count[0] + ix; }
   int coord(int a, double p) const {
-    const int c = static_cast<int>(std::floor((p - lower[a]) / size[a]));
-    return std::clamp(c, 0, count[a] - 1);
+    // Clamped before the conversion: a coordinate far outside (or a NaN)
+    // must not overflow the int.
+    const double c = std::floor((p - lower[a]) / size[a]);
+    return c >= 0.0 ? static_cast<int>(std::min(c, double(count[a] - 1))) : 0;
   }
 };
 

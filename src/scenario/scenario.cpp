@@ -157,6 +157,29 @@ void check_pairs_defined(const TableReader& root, const Model& m, const State& s
   }
 }
 
+// On a periodic axis every centre the run saves lies within a skin of the
+// box, since the neighbour search wraps them; one more than a period outside
+// cannot be wrapped exactly (a huge coordinate loses the digits of its place
+// in the box), so such a state is refused, wherever its particles come from.
+void check_periodic_positions(const Scenario& sc, const std::vector<int>& particle_lines, const std::string& origin) {
+  const Domain& d = sc.model().domain;
+  const Particles& p = sc.state.particles;
+  const std::array<const std::vector<double>*, 3> axis{&p.x, &p.y, &p.z};
+  const std::array<double, 3> lo{d.lower.x, d.lower.y, d.lower.z}, hi{d.upper.x, d.upper.y, d.upper.z};
+  for (int a = 0; a < 3; ++a) {
+    if (!d.periodic[a]) continue;
+    const double period = hi[a] - lo[a];
+    for (size_t i = 0; i < p.size(); ++i) {
+      const double v = (*axis[a])[i];
+      if (v >= lo[a] - period && v < hi[a] + period) continue;
+      throw Error(fmt::format("{}:{}: {}particle {} has {} = {:.6g} m, more than one period outside the periodic "
+                              "box [{}, {}) m along {}; the state is not of this scenario's domain",
+                              sc.file, particle_lines.empty() ? 0 : particle_lines[i], origin, p.id[i], "xyz"[a], v,
+                              lo[a], hi[a], "xyz"[a]));
+    }
+  }
+}
+
 void check_overlaps(const Scenario& sc, const std::vector<int>& particle_lines, const std::vector<int>& wall_lines) {
   const Particles& p = sc.state.particles;
   if (const auto [i, j] = scenario_sections::first_overlap(sc.model(), p); i >= 0)
@@ -462,6 +485,10 @@ Scenario parse_scenario(const std::string& text, const std::string& file, State*
   read_record(root, m, sc, p.size(), output.record_every);
   read_stages(root, *sim, sc, m, output);
 
+  check_periodic_positions(sc, particle_lines,
+                           saved                            ? "the checkpoint's "
+                           : sc.initial_checkpoint.empty() ? ""
+                                                            : "key 'initial.checkpoint': the saved state's ");
   if (!saved && sc.initial_checkpoint.empty()) check_overlaps(sc, particle_lines, wall_lines);
   if (!saved) scenario_sections::check_inside_drum(sc, particle_lines, !sc.initial_checkpoint.empty());
   scenario_sections::check_drum_shape(root, sc);
