@@ -2,7 +2,9 @@
 // the settled bed of bench/scenes.hpp (Thornton 1997 + Mindlin-Deresiewicz)
 // stepped with its own laws ("dry"), with Hertz + Mindlin-Deresiewicz
 // ("hertz"), or with JKR + Thornton's (1991) adhesive friction at a surface
-// energy gamma ("wet"), every other parameter equal, from the same state
+// energy gamma ("wet"), or with its own laws and rolling resistance
+// ("epsd": Ai et al.'s model C, mu_r 0.1, c_r 2.25, eta_r 0.3, on every
+// pair and the floor), every other parameter equal, from the same state
 // with fresh contact histories. The count that matters is instructions per
 // step of advance() under callgrind (bench/wet_vs_dry.sh); the wall time
 // printed is for a quiet machine.
@@ -23,8 +25,8 @@ int main(int argc, char** argv) {
   const int n = argc > 2 ? std::atoi(argv[2]) : 2000;
   const int steps = argc > 3 ? std::atoi(argv[3]) : 200;
   const double gamma = argc > 4 ? std::atof(argv[4]) : 0.1;  // J/m^2
-  if (laws != "dry" && laws != "hertz" && laws != "wet") {
-    std::fprintf(stderr, "usage: drumdem_wet_vs_dry dry|hertz|wet [particles] [steps] [gamma]\n");
+  if (laws != "dry" && laws != "hertz" && laws != "wet" && laws != "epsd") {
+    std::fprintf(stderr, "usage: drumdem_wet_vs_dry dry|hertz|wet|epsd [particles] [steps] [gamma]\n");
     return 2;
   }
   BedScene b = make_bed_scene(n);
@@ -36,6 +38,11 @@ int main(int argc, char** argv) {
       p.surface_energy = p.max_surface_energy = gamma;
     } else if (laws == "hertz") {
       p.laws = laws_of<Hertz, MindlinDeresiewicz>;
+    } else if (laws == "epsd") {
+      p.laws.rolling = law_id<EpsdRolling>;
+      p.rolling_friction = 0.1;
+      p.rolling_stiffness = 2.25;
+      p.rolling_damping = 0.3;
     }
   }
   State s = b.state;
