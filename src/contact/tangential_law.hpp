@@ -24,11 +24,6 @@
 
 namespace drumdem {
 
-template <class D>
-inline D lanes_of(double v) {
-  return D{} + v;  // v in every lane
-}
-
 // Rotate a stored in-plane vector into the current contact plane, keeping its
 // magnitude (thesis decision 4): drop the normal component, restore the length.
 template <class D>

@@ -64,6 +64,11 @@ inline LaneBits low_words_times(LaneBits a, int64_t b) {
 }
 #endif
 
+template <class D>
+inline D lanes_of(double v) {
+  return D{} + v;  // v in every lane
+}
+
 inline double lane_sqrt(double x) { return std::sqrt(x); }
 inline double lane_abs(double x) { return std::fabs(x); }
 inline Lanes lane_abs(Lanes x) { return select(x < 0.0, -x, x); }
