@@ -112,11 +112,49 @@ template <class F>
       });
 }
 
-// The rolling resistance torque on body 1 of a contact (contact/rolling_law.hpp).
+// The rolling resistance torque on body 1 of one contact (D = double) or of
+// a batch (D = Lanes), each lane by its own law id `law` (RollingLaws; 0:
+// none, zero torque): the laws present run over all lanes, each lane keeps
+// its own law's torque and spring (contact/rolling_law.hpp).
+template <class D, size_t I = 1>
+[[gnu::always_inline]] inline V3<D> rolling_torque_of(D law, const RollingInput<D>& in, double dt, V3<D>& spring) {
+  if constexpr (I == RollingLaws::size) {
+    return V3<D>{D{}, D{}, D{}};
+  } else {
+    using RL = typename RollingLaws::template at<I>;
+    V3<D> torque = rolling_torque_of<D, I + 1>(law, in, dt, spring);
+    const auto is = law == static_cast<double>(I);
+    if (any_of(is)) {
+      V3<D> kept = spring;
+      torque = select(is, RL::template torque<D>(in, dt, kept), torque);
+      if constexpr (RL::info.history_bytes > 0) spring = select(is, kept, spring);
+    }
+    return torque;
+  }
+}
+
+// The rolling law's input for one contact of pair p.
+inline RollingInput<double> rolling_input(const PairParams& p, const ContactGeometry& g, const NormalStep& ns) {
+  const Vec3 n = g.normal, w = g.relative_spin;
+  return {{n.x, n.y, n.z},   {w.x, w.y, w.z},     g.effective_radius, g.rolling_inertia,   ns.force,
+          ns.contact_radius, p.effective_modulus, p.rolling_friction, p.rolling_viscosity, p.rolling_stiffness,
+          p.rolling_damping};
+}
+
+// The rolling resistance torque on body 1 of one contact, its spring in h:
+// the law of p alone (the same bits as its lane in rolling_torque_of).
 [[gnu::always_inline]] inline Vec3 rolling_torque(const PairParams& p, const ContactGeometry& g, const NormalStep& ns,
                                                   double dt, ContactHistory& h) {
-  const RollingGeometry rg{g.normal, g.relative_spin, g.effective_radius, g.rolling_inertia};
-  return with_law<RollingLaws>(p.laws.rolling, [&]<class RL>() { return RL::torque(p, rg, ns, dt, h); });
+  return with_law<RollingLaws>(p.laws.rolling, [&]<class RL>() {
+    V3<double> spring{h.rolling[0], h.rolling[1], h.rolling[2]};
+    const V3<double> m = RL::template torque<double>(rolling_input(p, g, ns), dt, spring);
+    if constexpr (RL::info.history_bytes > 0) {
+      h.rolling[0] = spring.x;
+      h.rolling[1] = spring.y;
+      h.rolling[2] = spring.z;
+    }
+    return Vec3{m.x, m.y, m.z};
+  });
 }
 
 // Whether the normal law NL holds the contact open at g.overlap: touching,

@@ -15,7 +15,9 @@ namespace drumdem {
 
 // Up to kLanes Mindlin-Deresiewicz contacts (dry, or Thornton's 1991
 // adhesive form with the pull-off of their normal step) queued by the pair
-// loop after their normal step, stored lane by lane as the kernel reads them.
+// loop after their normal step, stored lane by lane as the kernel reads them;
+// those that resist rolling also with their rolling law's input (add_rolling),
+// evaluated in the same lanes (rolling_torque_of).
 struct MdBatch {
   enum Field {
     nx,
@@ -46,10 +48,32 @@ struct MdBatch {
     sliding,
     fields
   };
+  // The rolling law's input beyond in[]: relative spin, R*, I_r, the pair's
+  // mu_r, mu_v, c_r, eta_r, the stored spring and the law id (0 in a lane
+  // that does not resist rolling). Zeroed once: a lane left from an earlier
+  // contact holds finite numbers that its law id 0 discards.
+  enum RollingField {
+    spin_x,
+    spin_y,
+    spin_z,
+    effective_radius,
+    rolling_inertia,
+    rolling_friction,
+    rolling_viscosity,
+    rolling_stiffness,
+    rolling_damping,
+    spring_x,
+    spring_y,
+    spring_z,
+    rolling_law,
+    rolling_fields
+  };
   Lanes in[fields];
+  Lanes roll[rolling_fields] = {};
   ContactHistory* history[kLanes];
   PairOutput* output[kLanes];
   int count = 0;
+  uint32_t rolling_lanes = 0;  // bit k: lane k resists rolling
 
   void add(const PairParams& p, ContactHistory& h, PairOutput& out, Vec3 n, Vec3 relative_velocity,
            double effective_mass, const NormalStep& ns) {
@@ -84,6 +108,26 @@ struct MdBatch {
     history[k] = &h;
     output[k] = &out;
   }
+
+  // The rolling law of the contact just added (p.laws.rolling != 0; g with
+  // its relative spin and rolling inertia).
+  void add_rolling(const PairParams& p, const ContactGeometry& g, const ContactHistory& h) {
+    const int k = count - 1;
+    roll[spin_x][k] = g.relative_spin.x;
+    roll[spin_y][k] = g.relative_spin.y;
+    roll[spin_z][k] = g.relative_spin.z;
+    roll[effective_radius][k] = g.effective_radius;
+    roll[rolling_inertia][k] = g.rolling_inertia;
+    roll[rolling_friction][k] = p.rolling_friction;
+    roll[rolling_viscosity][k] = p.rolling_viscosity;
+    roll[rolling_stiffness][k] = p.rolling_stiffness;
+    roll[rolling_damping][k] = p.rolling_damping;
+    roll[spring_x][k] = h.rolling[0];
+    roll[spring_y][k] = h.rolling[1];
+    roll[spring_z][k] = h.rolling[2];
+    roll[rolling_law][k] = static_cast<double>(p.laws.rolling);
+    rolling_lanes |= 1u << k;
+  }
 };
 
 // The batch's contacts as D: all lanes (D = Lanes, at(f) = in[f]) or one
@@ -105,8 +149,29 @@ template <class D, class Get>
             tangential.x * n.y - tangential.y * n.x};
 }
 
+// The rolling torque of the batch's contacts as D (all lanes or one, as in
+// md_batch_contacts; roll(f) reads MdBatch::roll), and their springs.
+template <class D, class Get, class GetRolling>
+[[gnu::always_inline]] inline V3<D> rolling_batch_torque(Get at, GetRolling roll, double dt, V3<D>& spring) {
+  using F = MdBatch::Field;
+  using R = MdBatch::RollingField;
+  const RollingInput<D> in{{at(F::nx), at(F::ny), at(F::nz)},
+                           {roll(R::spin_x), roll(R::spin_y), roll(R::spin_z)},
+                           roll(R::effective_radius),
+                           roll(R::rolling_inertia),
+                           at(F::force),
+                           at(F::radius),
+                           at(F::modulus),
+                           roll(R::rolling_friction),
+                           roll(R::rolling_viscosity),
+                           roll(R::rolling_stiffness),
+                           roll(R::rolling_damping)};
+  spring = {roll(R::spring_x), roll(R::spring_y), roll(R::spring_z)};
+  return rolling_torque_of<D>(roll(R::rolling_law), in, dt, spring);
+}
+
 // Evaluates a full batch, all lanes at once, into the contacts' histories
-// and outputs.
+// and outputs (the rolling lanes: rolling_contact_batch).
 inline void md_contact_batch(const MdBatch& b, double dt) {
   MdState<Lanes> md;
   V3<Lanes> force, moment;
@@ -115,7 +180,7 @@ inline void md_contact_batch(const MdBatch& b, double dt) {
     store(MdState<double>{{md.T.x[k], md.T.y[k], md.T.z[k]}, {md.u.x[k], md.u.y[k], md.u.z[k]},
                           md.turn_unload[k], md.turn_reload[k], md.path[k], md.sliding[k]},
           *b.history[k]);
-    b.output[k]->force = {force.x[k], force.y[k], force.z[k]};  // rolling: set when queued
+    b.output[k]->force = {force.x[k], force.y[k], force.z[k]};
     b.output[k]->moment = {moment.x[k], moment.y[k], moment.z[k]};
   }
 }
@@ -128,6 +193,38 @@ inline void md_contact_lane(const MdBatch& b, int k, double dt) {
   store(md, *b.history[k]);
   b.output[k]->force = {force.x, force.y, force.z};
   b.output[k]->moment = {moment.x, moment.y, moment.z};
+}
+
+// The rolling lanes of a full batch (those queued with add_rolling), all at
+// once, into their histories and outputs; then the batch has none.
+inline void rolling_contact_batch(MdBatch& b, double dt) {
+  if (b.rolling_lanes == 0) return;
+  V3<Lanes> spring;
+  const V3<Lanes> torque =
+      rolling_batch_torque<Lanes>([&](int f) { return b.in[f]; }, [&](int f) { return b.roll[f]; }, dt, spring);
+  for (int k = 0; k < kLanes; ++k) {
+    if (!(b.rolling_lanes >> k & 1u)) continue;
+    b.output[k]->rolling = {torque.x[k], torque.y[k], torque.z[k]};
+    double* h = b.history[k]->rolling;
+    h[0] = spring.x[k];
+    h[1] = spring.y[k];
+    h[2] = spring.z[k];
+  }
+  b.rolling_lanes = 0;
+  b.roll[MdBatch::rolling_law] = Lanes{};
+}
+
+// Lane k's rolling alone, if it resists rolling: the same bits as in a full batch.
+inline void rolling_contact_lane(const MdBatch& b, int k, double dt) {
+  if (!(b.rolling_lanes >> k & 1u)) return;
+  V3<double> spring;
+  const V3<double> torque =
+      rolling_batch_torque<double>([&](int f) { return b.in[f][k]; }, [&](int f) { return b.roll[f][k]; }, dt, spring);
+  b.output[k]->rolling = {torque.x, torque.y, torque.z};
+  double* h = b.history[k]->rolling;
+  h[0] = spring.x;
+  h[1] = spring.y;
+  h[2] = spring.z;
 }
 
 // One contact through the laws NL and TL: closes the contact (history reset,

@@ -22,25 +22,37 @@
 //                  I_r the bodies' rolling inertia about the contact
 //                  (1/I_r = sum 1/(I + m R^2); a wall's is infinite); at the
 //                  cap the dashpot is off (Ai's f = 0)
-// The torque is scalar per contact and evaluated the same way on every path
-// (pair loop, lanes or not; walls; drum), so the lane form and the one-contact
-// form give the same bits.
+// Each law is a template on its number type D (core/lanes.hpp), as the
+// Mindlin-Deresiewicz kernel is: D = double for one contact (walls, drum,
+// the reports), D = Lanes for the pair loop's batches (contact/pair_force.hpp,
+// MdBatch), with selects in place of branches, so a contact gets the same
+// bits either way (tests/contact/test_lanes.cpp).
 #pragma once
 #include <cmath>
 
 #include "contact/law_info.hpp"
+#include "core/lanes.hpp"
 #include "core/vec3.hpp"
 #include "model/contact_model.hpp"
 #include "state/contact_history.hpp"
 
 namespace drumdem {
 
-// What the rolling laws read of a contact besides its normal step.
-struct RollingGeometry {
-  Vec3 normal;              // unit, body 1 -> body 2
-  Vec3 relative_spin;       // omega_1 - omega_2, rad/s
-  double effective_radius;  // R*, m
-  double rolling_inertia;   // I_r, kg m^2 (epsd only)
+// What the rolling laws read of a contact, as D: its geometry, the normal
+// law's step and the pair's rolling parameters.
+template <class D>
+struct RollingInput {
+  V3<D> normal;         // unit, body 1 -> body 2
+  V3<D> relative_spin;  // omega_1 - omega_2, rad/s
+  D effective_radius;   // R*, m
+  D rolling_inertia;    // I_r, kg m^2 (epsd)
+  D normal_force;       // N, the normal law's elastic force (may be < 0 with adhesion), N
+  D contact_radius;     // a, m (epsd)
+  D modulus;            // E*, Pa (epsd)
+  D friction;           // mu_r, -
+  D viscosity;          // mu_v, s/m
+  D stiffness;          // c_r, -
+  D damping;            // eta_r, -
 };
 
 // I_r of two particles (masses m, radii r, inverse moments of inertia
@@ -53,15 +65,24 @@ inline double wall_rolling_inertia(double m, double r, double inv_i) { return m 
 
 namespace rolling_detail {
 // omega_r: the relative spin without its twist about n.
-inline Vec3 rolling_velocity(const RollingGeometry& g) {
+template <class D>
+inline V3<D> rolling_velocity(const RollingInput<D>& g) {
   return g.relative_spin - dot(g.relative_spin, g.normal) * g.normal;
+}
+// max(N, 0): the torque scales with the compressive normal force only.
+template <class D>
+inline D compression(const RollingInput<D>& g) {
+  return select(g.normal_force < 0.0, D{}, g.normal_force);
 }
 }  // namespace rolling_detail
 
+// torque<D>(in, dt, spring): the torque on body 1; `spring` is the law's
+// history (the EPSD spring, N m), read and updated by the laws that keep one.
 struct NoRolling {
   static constexpr LawInfo info{LawSlot::rolling, "none", "free rolling (no resistance)", {}, 0};
-  static Vec3 torque(const PairParams&, const RollingGeometry&, const NormalStep&, double, ContactHistory&) {
-    return {};
+  template <class D>
+  static V3<D> torque(const RollingInput<D>&, double, V3<D>&) {
+    return V3<D>{D{}, D{}, D{}};
   }
 };
 
@@ -72,11 +93,14 @@ struct ConstantTorqueRolling {
   };
   static constexpr LawInfo info{LawSlot::rolling, "constant_torque",
                                 "constant directional torque mu_r R* N (Ai et al. 2011, model A)", params, 0};
-  static Vec3 torque(const PairParams& p, const RollingGeometry& g, const NormalStep& ns, double, ContactHistory&) {
-    const Vec3 w = rolling_detail::rolling_velocity(g);
-    const double speed = norm(w);
-    if (!(speed > 0.0)) return {};
-    return (-p.rolling_friction * g.effective_radius * std::max(ns.force, 0.0) / speed) * w;
+  template <class D>
+  static V3<D> torque(const RollingInput<D>& g, double, V3<D>&) {
+    const V3<D> w = rolling_detail::rolling_velocity(g);
+    const D speed = lane_sqrt(dot(w, w));
+    const auto rolls = speed > 0.0;  // at rest: no direction, no torque
+    const D size =
+        -g.friction * g.effective_radius * rolling_detail::compression(g) / select(rolls, speed, lanes_of<D>(1.0));
+    return select(rolls, size * w, V3<D>{});
   }
 };
 
@@ -88,9 +112,10 @@ struct ViscousRolling {
   static constexpr LawInfo info{LawSlot::rolling, "viscous",
                                 "viscous torque mu_v R* N v_r, v_r = R* |omega_r| (Ai et al. 2011, model B)", params,
                                 0};
-  static Vec3 torque(const PairParams& p, const RollingGeometry& g, const NormalStep& ns, double, ContactHistory&) {
-    const double r = g.effective_radius;
-    return (-p.rolling_viscosity * r * r * std::max(ns.force, 0.0)) * rolling_detail::rolling_velocity(g);
+  template <class D>
+  static V3<D> torque(const RollingInput<D>& g, double, V3<D>&) {
+    const D r = g.effective_radius;
+    return (-g.viscosity * r * r * rolling_detail::compression(g)) * rolling_detail::rolling_velocity(g);
   }
 };
 
@@ -106,27 +131,22 @@ struct EpsdRolling {
   static constexpr LawInfo info{LawSlot::rolling, "epsd",
                                 "elastic-plastic spring-dashpot (Ai et al. 2011, model C; Iwashita and Oda 1998)",
                                 params, 24};
-  static Vec3 torque(const PairParams& p, const RollingGeometry& g, const NormalStep& ns, double dt,
-                     ContactHistory& h) {
-    const Vec3 w = rolling_detail::rolling_velocity(g), n = g.normal;
-    const double r = g.effective_radius, mu = p.rolling_friction;
-    const double k_n = 2.0 * p.effective_modulus * ns.contact_radius;
-    const double k_r = p.rolling_stiffness * k_n * mu * mu * r * r;
+  template <class D>
+  static V3<D> torque(const RollingInput<D>& g, double dt, V3<D>& spring) {
+    const V3<D> w = rolling_detail::rolling_velocity(g), n = g.normal;
+    const D r = g.effective_radius, mu = g.friction, zero{};
+    const D k_n = 2.0 * g.modulus * g.contact_radius;
+    const D k_r = g.stiffness * k_n * mu * mu * r * r;
     // The stored spring, kept in the current contact plane, plus this step's turn.
-    Vec3 spring{h.rolling[0], h.rolling[1], h.rolling[2]};
-    spring = spring - dot(spring, n) * n - (k_r * dt) * w;
-    const double cap = mu * r * std::max(ns.force, 0.0), size = norm(spring);
-    Vec3 total = spring;
-    if (size > cap) {
-      spring = size > 0.0 ? (cap / size) * spring : Vec3{};  // fully mobilised: plastic rolling, no dashpot
-      total = spring;
-    } else if (p.rolling_damping > 0.0 && g.rolling_inertia > 0.0) {
-      total = spring - (2.0 * p.rolling_damping * std::sqrt(g.rolling_inertia * k_r)) * w;
-    }
-    h.rolling[0] = spring.x;
-    h.rolling[1] = spring.y;
-    h.rolling[2] = spring.z;
-    return total;
+    const V3<D> s = spring - dot(spring, n) * n - (k_r * dt) * w;
+    const D cap = mu * r * rolling_detail::compression(g), size = lane_sqrt(dot(s, s));
+    // Fully mobilised: plastic rolling at the cap, no dashpot (Ai's f = 0).
+    const auto full = size > cap;
+    const V3<D> capped = select(size > 0.0, (cap / select(size > 0.0, size, lanes_of<D>(1.0))) * s, V3<D>{});
+    const auto damped = (g.damping > 0.0) & (g.rolling_inertia > 0.0);
+    const D c_r = 2.0 * g.damping * lane_sqrt(select(damped, g.rolling_inertia * k_r, zero));
+    spring = select(full, capped, s);
+    return select(full, capped, select(damped, s - c_r * w, s));
   }
 };
 

@@ -116,8 +116,11 @@ constexpr size_t kSortThreshold = 1024;
 // sum over its own slots, in slot order, goes to its force and torque
 // accumulators (the gather adds the slots where it is the partner). `deep`
 // gets the smallest i of a contact overlapping beyond the smaller radius.
-void pair_contacts(const Model& model, const PeriodicImage& image, double dt, Particles& p, PairList& L,
-                   int64_t lo, int64_t hi, int64_t& deep) {
+// Rolling: some pair of the model resists rolling (without, the loop has no
+// rolling code at all).
+template <bool Rolling>
+void pair_contacts(const Model& model, const PeriodicImage& image, double dt, Particles& p, PairList& L, int64_t lo,
+                   int64_t hi, int64_t& deep) {
   MdBatch batch;
   for (int64_t i = lo; i < hi; ++i) {
     const double xi = p.x[i], yi = p.y[i], zi = p.z[i], ri = p.radius[i], mass_i = p.mass[i];
@@ -146,7 +149,7 @@ void pair_contacts(const Model& model, const PeriodicImage& image, double dt, Pa
       geo.effective_radius = ri * rj / rsum;
       geo.effective_mass = mass_i * p.mass[j] / (mass_i + p.mass[j]);
       const PairParams& pp = model.pair(mi, p.material[j]);
-      if (pp.laws.rolling != 0) {
+      if (Rolling && pp.laws.rolling != 0) {
         geo.relative_spin = wi - p.spin(j);
         geo.rolling_inertia = pair_rolling_inertia(mass_i, ri, p.inv_inertia[i], p.mass[j], rj, p.inv_inertia[j]);
       }
@@ -163,11 +166,10 @@ void pair_contacts(const Model& model, const PeriodicImage& image, double dt, Pa
             L.active[sl] = 1;
             const NormalStep ns = NL::step(pp, geo, h);
             batch.add(pp, h, L.output[sl], nrm, geo.relative_velocity, geo.effective_mass, ns);
-            // Rolling does not depend on the tangential law: the same scalar
-            // torque as contact_force_of gives (the lane keeps its output's rolling).
-            if (pp.laws.rolling != 0) L.output[sl].rolling = rolling_torque(pp, geo, ns, dt, h);
+            if (Rolling && pp.laws.rolling != 0) batch.add_rolling(pp, geo, h);  // in the same lanes
             if (batch.count == kLanes) {
               md_contact_batch(batch, dt);
+              if constexpr (Rolling) rolling_contact_batch(batch, dt);
               batch.count = 0;
             }
           });
@@ -177,7 +179,10 @@ void pair_contacts(const Model& model, const PeriodicImage& image, double dt, Pa
       });
     }
   }
-  for (int k = 0; k < batch.count; ++k) md_contact_lane(batch, k, dt);
+  for (int k = 0; k < batch.count; ++k) {
+    md_contact_lane(batch, k, dt);
+    if constexpr (Rolling) rolling_contact_lane(batch, k, dt);
+  }
   for (int64_t i = lo; i < hi; ++i) {
     Vec3 f, t;
     for (int64_t sl = L.start[i]; sl < L.start[i + 1]; ++sl) {
@@ -313,8 +318,13 @@ void advance(const Model& model, State& s, int64_t steps) {
       const ParticleRange range = thread_range(L, n, omp_get_thread_num(), omp_get_num_threads());
       // Pair forces: each slot's force to the slot, each particle's sum over
       // its own slots to its accumulators (no races).
-      for (int64_t lo = range.first; lo < range.last; lo += kBlock)
-        pair_contacts(model, image, dt, p, L, lo, std::min(range.last, lo + kBlock), deep);
+      for (int64_t lo = range.first; lo < range.last; lo += kBlock) {
+        const int64_t hi = std::min(range.last, lo + kBlock);
+        if (rolling)
+          pair_contacts<true>(model, image, dt, p, L, lo, hi, deep);
+        else
+          pair_contacts<false>(model, image, dt, p, L, lo, hi, deep);
+      }
 #pragma omp barrier
 #pragma omp master
       t_pairs_done = omp_get_wtime();
