@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <random>
 
 #include "contact/pair_force.hpp"
@@ -114,7 +115,7 @@ TEST(Lanes, RollingResistanceGroupsSameBitsAsOneAtATime) {
         rolling_contact_lane(copies[g], l, dt);
         ASSERT_EQ(std::memcmp(&out_paired[c], &out_alone[c], sizeof(PairOutput)), 0)
             << "contact " << c << " step " << step;
-        ASSERT_TRUE(same_bits(paired[c], alone[c])) << "contact " << c << " step " << step;
+        ASSERT_TRUE(test::same_bits(paired[c], alone[c])) << "contact " << c << " step " << step;
         ASSERT_EQ(std::memcmp(paired[c].rolling, single[c].rolling, sizeof paired[c].rolling), 0) << "contact " << c;
         const Vec3 m = out_paired[c].rolling;
         if ((c % 4 == 3) || (c + step) % 3 != 0) {
