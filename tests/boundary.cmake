@@ -3,6 +3,7 @@ include(GoogleTest)
 add_executable(drumdem_boundary_tests
   ${CMAKE_CURRENT_LIST_DIR}/boundary/test_drum.cpp
   ${CMAKE_CURRENT_LIST_DIR}/boundary/test_drum_shape.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/boundary/test_wall_layer.cpp
   ${CMAKE_CURRENT_LIST_DIR}/scenario/test_fill.cpp
 )
 target_include_directories(drumdem_boundary_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR})

@@ -71,14 +71,14 @@ AnalyzeResult analyze_run(const AnalyzeOptions& o) {
 
   FlowAnalysis a(model, o);
   // Pass 1: every frame of the window (series, tracers, mixing).
-  for (int64_t k = w.first; k <= w.last; ++k) a.add_series_frame(run.frames.read(k));
+  for (int64_t k = w.first; k <= w.last; ++k) a.add_series_frame(bed_frame(run.frames.read(k), model));
   a.finish_series();
   // Pass 2: the steady frames (pooled measurements).
   const double steady_from = std::max(w.from, std::isfinite(a.steady_from()) ? a.steady_from() : w.from);
   int64_t steady = 0;
   for (int64_t k = w.first; k <= w.last; ++k)
     if (info[k].time >= steady_from) {
-      a.add_steady_frame(run.frames.read(k));
+      a.add_steady_frame(bed_frame(run.frames.read(k), model));
       ++steady;
     }
   a.finish_steady();

@@ -12,9 +12,26 @@
 
 namespace drumdem {
 
+namespace {
+// The bed: the particles without the drum's wall beads (Particles::fixed).
+Particles bed_of(const Particles& all) {
+  Particles p;
+  for (size_t i = 0; i < all.size(); ++i) {
+    if (all.fixed(i)) continue;
+    p.add(all.position(i), all.velocity(i), all.spin(i), all.radius[i], 1.0, all.material[i]);
+    p.mass.back() = all.mass[i];
+    p.id.back() = all.id[i];
+  }
+  return p;
+}
+bool has_wall_layer(const Model& model) { return model.drum && model.drum->wall_layer.size() > 0; }
+}  // namespace
+
 Monitors measure_monitors(const Model& model, const State& s) {
   Monitors m;
-  const Particles& p = s.particles;
+  Particles bed;
+  if (has_wall_layer(model)) bed = bed_of(s.particles);
+  const Particles& p = has_wall_layer(model) ? bed : s.particles;
   {
     const ContactForces c = contact_forces(model, s);
     m.particle_contacts = static_cast<int64_t>(c.pairs.size());
@@ -49,6 +66,7 @@ WallSlip measure_wall_slip(const Model& model, const State& s, const ContactForc
   const double omega = drum.speed.speed_at(s.time - model.stage_start);
   double momentum = 0.0, inertia = 0.0;  // about the axis
   for (size_t i = 0; i < p.size(); ++i) {
+    if (p.fixed(i)) continue;  // a wall bead: the drum's
     const double dx = p.x[i] - drum.centre_x, dy = p.y[i] - drum.centre_y;
     momentum += p.mass[i] * (dx * p.vy[i] - dy * p.vx[i]);
     inertia += p.mass[i] * (dx * dx + dy * dy);
@@ -65,13 +83,29 @@ WallSlip measure_wall_slip(const Model& model, const State& s, const ContactForc
     friction += model.pair(p.material[i], drum.material).friction;
     points.push_back({k.point.x, k.point.y});
   }
+  // On a rough wall the bed's wall shell is the particles touching its
+  // beads (boundary/wall_layer.hpp), at the contact point.
+  if (drum.wall_layer.size() > 0)
+    for (const PairContact& k : c.pairs) {
+      if (p.fixed(k.i) == p.fixed(k.j)) continue;
+      const size_t i = static_cast<size_t>(p.fixed(k.i) ? k.j : k.i);
+      const Vec3 to_bead = p.fixed(k.i) ? -1.0 * k.normal : k.normal;
+      const double dx = p.x[i] - drum.centre_x, dy = p.y[i] - drum.centre_y;
+      orbit += (dx * p.vy[i] - dy * p.vx[i]) / (dx * dx + dy * dy);
+      friction += model.pair(p.material[k.i], p.material[k.j]).friction;
+      const Vec3 point = p.position(i) + (p.radius[i] - 0.5 * k.overlap) * to_bead;
+      points.push_back({point.x, point.y});
+    }
   if (points.empty()) return w;
   const double n = double(points.size());
   if (omega != 0.0) w.wall_slip_ratio = orbit / n / omega;
   w.wall_friction = friction / n;
   // The gap that splits runs of wall contacts, as drumdem analyze's.
+  double d_sum = 0.0, beds = 0.0;
+  for (size_t i = 0; i < p.size(); ++i)
+    if (!p.fixed(i)) d_sum += 2.0 * p.radius[i], beds += 1.0;
   const BedEnds e = bed_ends_of_points(points, drum.centre_x, drum.centre_y, omega,
-                                       std::max(5.0 * std::numbers::pi / 180.0, 12.0 * mean_diameter(p) / drum.radius));
+                                       std::max(5.0 * std::numbers::pi / 180.0, 12.0 * (d_sum / beds) / drum.radius));
   if (!e.found) return w;
   const double eps = 0.5 * e.arc, theta = e.chord_repose_deg * std::numbers::pi / 180.0;
   w.filling_angle_deg = eps * 180.0 / std::numbers::pi;

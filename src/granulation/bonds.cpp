@@ -103,7 +103,7 @@ void update_bonds(const Model& m, State& s, double dt, std::vector<BondEvent>* e
   const std::vector<double>& wet = p.wet_surface_energy;
   const auto spray_of = [&](int32_t i) { return s.wetting.spray[i] >= 0 ? &m.sprays[s.wetting.spray[i]] : nullptr; };
   const auto consider = [&](int32_t i, int32_t j) {
-    if (find_bond(s.bonds, i, j) >= 0) return;
+    if (p.fixed(i) || p.fixed(j) || find_bond(s.bonds, i, j) >= 0) return;  // a wall bead holds no binder
     fresh.push_back(make_bond(i, j, wet[i], spray_of(i), wet[j], spray_of(j), s.time));
   };
   for (int32_t i = 0; i < static_cast<int32_t>(p.size()); ++i) {

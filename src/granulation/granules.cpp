@@ -107,7 +107,8 @@ std::string granules_csv_header() {
 
 std::string granules_csv_row(double time, const std::vector<Granule>& granules, const Particles& p) {
   double total = 0.0;
-  for (double mass : p.mass) total += mass;
+  for (size_t i = 0; i < p.size(); ++i)
+    if (p.inv_mass.size() != p.size() || !p.fixed(i)) total += p.mass[i];  // the bed's, without wall beads
   size_t largest = 0, members = 0;
   double granulated = 0.0;
   constexpr size_t classes = granule_class_lower.size() - 1;

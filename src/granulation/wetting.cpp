@@ -125,6 +125,7 @@ void update_wetting(const Model& m, State& s, double dt) {
         in = static_cast<int>(k);
       }
     }
+    if (in >= 0 && p.fixed(i)) in = -1;  // a wall bead of the drum is not sprayed
     if (in >= 0) {
       const Spray& sp = m.sprays[in];
       if (w.inside[i] != in) ++w.passes[in * n + i];

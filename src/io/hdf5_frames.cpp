@@ -311,6 +311,7 @@ void Hdf5FrameWriter::write_frame_unchecked(const Model& model, const State& s, 
     f.dataset(g.id, "radius", p.radius, 1, "m");
     f.dataset(g.id, "id", p.id, 1, "1");
     f.dataset(g.id, "material", p.material, 1, "1");
+    if (model.drum && model.drum->wall_layer.size() > 0) f.dataset(g.id, "wall_layer", wall_layer_flags(p), 1, "1");
     if (granulating(model, s)) write_granulation(f, g.id, model, s);
 
     std::vector<int32_t> pairs;

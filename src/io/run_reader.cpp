@@ -2,6 +2,7 @@
 
 #include <hdf5.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fmt/format.h>
@@ -9,6 +10,7 @@
 #include <numbers>
 #include <sstream>
 #include <type_traits>
+#include <unordered_map>
 
 #include "core/error.hpp"
 #include "io/hdf5_frames.hpp"
@@ -276,6 +278,7 @@ Frame FrameFile::read(int64_t index) const {
   same(in.dataset(g.id, "radius", 1, p.radius), "radius");
   same(in.dataset(g.id, "id", 1, p.id), "id");
   same(in.dataset(g.id, "material", 1, p.material), "material");
+  if (in.has(g.id, "wall_layer")) same(in.dataset(g.id, "wall_layer", 1, fr.wall_layer), "wall_layer");
   p.mass.resize(n);
   for (size_t i = 0; i < n; ++i) {
     const int32_t m = p.material[i];
@@ -375,6 +378,61 @@ RunDirectory open_run(const fs::path& dir) {
                             (dir / "run.toml").string(), run_id));
   if (fs::exists(dir / "monitors.csv")) run.monitors = read_csv_table(dir / "monitors.csv");
   return run;
+}
+
+}  // namespace drumdem
+
+namespace drumdem {
+
+Frame bed_frame(Frame f, const FrameModel& model) {
+  if (f.wall_layer.empty()) return f;
+  const Particles& all = f.particles;
+  std::unordered_map<int32_t, size_t> index;  // id -> row
+  for (size_t i = 0; i < all.size(); ++i) index[all.id[i]] = i;
+  const auto bead = [&](int32_t id) { return f.wall_layer[index.at(id)] != 0; };
+  std::vector<Frame::Pair> pairs;
+  for (const Frame::Pair& c : f.pairs) {
+    const bool a = bead(c.a), b = bead(c.b);
+    if (!a && !b) {
+      pairs.push_back(c);
+      continue;
+    }
+    if (a && b) continue;
+    const size_t i = index.at(a ? c.b : c.a), j = index.at(a ? c.a : c.b);  // bed particle i, bead j
+    Vec3 n = all.position(j) - all.position(i);
+    n = (1.0 / norm(n)) * n;  // (a bead is never across a periodic boundary from the bed in x-y)
+    Frame::Wall w;
+    w.particle = all.id[i];
+    w.wall = model.drum_wall();
+    w.normal_force = c.normal_force;
+    w.tangential = a ? -1.0 * c.tangential : c.tangential;
+    w.overlap = c.overlap;
+    w.point = all.position(i) + (all.radius[i] - 0.5 * c.overlap) * n;
+    f.walls.push_back(w);
+  }
+  f.pairs = std::move(pairs);
+  std::stable_sort(f.walls.begin(), f.walls.end(),
+                   [](const Frame::Wall& x, const Frame::Wall& y) { return x.particle < y.particle; });
+  Particles bed;
+  for (size_t i = 0; i < all.size(); ++i) {
+    if (f.wall_layer[i]) continue;
+    bed.x.push_back(all.x[i]);
+    bed.y.push_back(all.y[i]);
+    bed.z.push_back(all.z[i]);
+    bed.vx.push_back(all.vx[i]);
+    bed.vy.push_back(all.vy[i]);
+    bed.vz.push_back(all.vz[i]);
+    bed.wx.push_back(all.wx[i]);
+    bed.wy.push_back(all.wy[i]);
+    bed.wz.push_back(all.wz[i]);
+    bed.radius.push_back(all.radius[i]);
+    bed.mass.push_back(all.mass[i]);
+    bed.material.push_back(all.material[i]);
+    bed.id.push_back(all.id[i]);
+  }
+  f.particles = std::move(bed);
+  f.wall_layer.clear();
+  return f;
 }
 
 }  // namespace drumdem

@@ -74,7 +74,16 @@ struct Frame {
   };
   std::vector<Pair> pairs;
   std::vector<Wall> walls;
+  // Per particle, 1 for a bead of the drum's wall layer (fixed to the wall,
+  // boundary/wall_layer.hpp), 0 for the bed; empty without a wall layer.
+  std::vector<int32_t> wall_layer;
 };
+
+// The bed of a frame with a wall layer: the wall beads left out, and each
+// bed particle's contact with one a drum-wall contact (FrameModel::drum_wall(),
+// at the contact point) - what the flow analyses read. A frame without a
+// layer is returned as it is.
+Frame bed_frame(Frame frame, const FrameModel& model);
 
 // trajectory.h5, open for reading. Refuses a file that is not drumdem
 // frames, or of another format version, in one line.

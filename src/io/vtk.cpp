@@ -1,5 +1,6 @@
 #include "io/vtk.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -141,6 +142,8 @@ void write_particles_vtp(const std::filesystem::path& path, const State& s, VtkE
   data_array(out, "angular_velocity", interleave(p.wx, p.wy, p.wz), 3, enc);
   data_array(out, "speed", speed, 1, enc);
   if (!s.wetting.empty()) data_array(out, "wet_surface_energy", p.wet_surface_energy, 1, enc);
+  if (std::any_of(p.inv_mass.begin(), p.inv_mass.end(), [](double v) { return v == 0.0; }))
+    data_array(out, "wall_layer", wall_layer_flags(p), 1, enc);
   out += "      </PointData>\n";
   points(out, p, enc);
   cells(out, "Verts", verts, 1, enc);

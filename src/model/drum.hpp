@@ -2,6 +2,8 @@
 // parallel to z through (centre_x, centre_y), turning at a scheduled speed.
 // Read-only during a stage; the drum's angle lives in the state.
 #pragma once
+#include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace drumdem {
@@ -41,6 +43,19 @@ struct Lifters {
   double offset = 0.0;  // rad, angular position of lifter 0's foot at drum angle 0
 };
 
+// A layer of beads fixed to the wall (boundary/wall_layer.hpp): rough-wall
+// spheres that turn with the drum. Their particles are the state's last
+// ids, first_id onwards (site k is particle id first_id + k), with
+// inv_mass = inv_inertia = 0 (Particles::fixed); the sites are their
+// centres at drum angle 0, relative to the axis in x and y.
+struct WallLayer {
+  double radius = 0.0;          // bead radius, m
+  int material = 0;             // index into Model::materials
+  int32_t first_id = 0;         // particle id of site 0
+  std::vector<double> x, y, z;  // site centres at drum angle 0: x, y from the axis, z absolute, m
+  size_t size() const { return x.size(); }
+};
+
 struct Drum {
   double centre_x = 0.0, centre_y = 0.0;  // axis position, m
   double radius = 0.0;                    // inner radius, m
@@ -52,6 +67,7 @@ struct Drum {
   SpeedSchedule speed;                    // rad/s against stage time
   int facets = 0;                         // 0: a cylinder; N >= 3: an N-sided prism, radius its inscribed radius
   Lifters lifters;                        // of `material`
+  WallLayer wall_layer;                   // empty: a smooth wall
 };
 
 // Contact histories a particle keeps with the drum: wall and two caps; a

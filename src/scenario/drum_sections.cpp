@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include "boundary/drum_shape.hpp"
+#include "boundary/wall_layer.hpp"
 #include "core/error.hpp"
 #include "scenario/fill.hpp"
 #include "scenario/scenario.hpp"
@@ -69,11 +70,93 @@ void read_drum_shape(const TableReader& t, Drum& d) {
   L.offset = l->number("offset", 0.0) * std::numbers::pi / 180.0;
 }
 
+// Beads a wall layer may have: its overlap check compares every pair.
+constexpr int64_t max_wall_beads = 20000;
+
+// [drum.wall_layer] (boundary/wall_layer.hpp): the sites, after the drum's
+// length is known. The beads join the state in add_wall_layer.
+void read_wall_layer(const TableReader& t, const Model& m, Drum& d) {
+  const auto l = t.table("wall_layer");
+  if (!l) return;
+  l->allow_only({"diameter", "material", "spacing", "count", "seed"});
+  if (d.facets > 0) t.fail("wall_layer", "is for a cylindrical drum; a faceted drum (facets) cannot have one");
+  const double diameter = l->positive("diameter");
+  if (!(diameter < d.radius))
+    l->fail("diameter", fmt::format("{} m must be below the drum's radius {} m", diameter, d.radius));
+  const int material = particle_material_of(*l, "material", m);
+  if (l->has("spacing") == l->has("count"))
+    l->fail("spacing", "or count must be given (one: a regular layer, or count beads at random places)");
+  WallLayer layer;
+  if (l->has("spacing")) {
+    if (l->has("seed")) l->fail("seed", "is for a random layer (count); a regular one (spacing) has no seed");
+    const double spacing = l->positive("spacing");
+    if (!(spacing >= diameter))
+      l->fail("spacing", fmt::format("{} m is below the beads' diameter {} m: they would overlap", spacing, diameter));
+    const double around = 2.0 * std::numbers::pi * (d.radius - 0.5 * diameter) / spacing;
+    const double rings = m.dimension == 3 ? std::max(1.0, d.length / spacing) : 1.0;
+    if (!(around * rings <= double(max_wall_beads)))
+      l->fail("spacing",
+              fmt::format("gives about {:.3g} beads; at most {} are allowed", around * rings, max_wall_beads));
+    layer = regular_wall_layer(d, m.dimension, 0.5 * diameter, spacing);
+    if (layer.size() == 0) l->fail("spacing", "gives no beads: the drum is shorter than a bead");
+    const std::string overlap = wall_layer_overlap(d, m.dimension, layer);
+    if (!overlap.empty())
+      l->fail("spacing", fmt::format("makes a layer that overlaps itself ({}); give a larger spacing", overlap));
+  } else {
+    const int64_t count = l->integer("count", 0);
+    if (count < 1 || count > max_wall_beads)
+      l->fail("count", fmt::format("must be a whole number from 1 to {} (got {})", max_wall_beads, count));
+    try {
+      layer = random_wall_layer(d, m.dimension, 0.5 * diameter, count, static_cast<uint64_t>(l->integer("seed", 1)));
+    } catch (const Error& e) {
+      l->fail("count", fmt::format("makes a layer that overlaps itself: {}", e.what()));
+    }
+  }
+  layer.material = material;
+  d.wall_layer = std::move(layer);
+}
+
+void add_wall_layer(const TableReader& root, Model& m, State& s, std::vector<int>& lines) {
+  if (!m.drum || m.drum->wall_layer.size() == 0) return;
+  WallLayer& L = m.drum->wall_layer;
+  const int line = root.table("drum")->table("wall_layer")->line();
+  Particles& p = s.particles;
+  size_t beads = 0;
+  for (size_t i = 0; i < p.size(); ++i) beads += p.fixed(i) ? 1 : 0;
+  if (beads == 0) {  // a fresh layer, after the bed's ids
+    L.first_id = static_cast<int32_t>(p.size());
+    const double density = m.materials[L.material].density;
+    for (size_t k = 0; k < L.size(); ++k) {
+      p.add({L.x[k] + m.drum->centre_x, L.y[k] + m.drum->centre_y, L.z[k]}, {}, {}, L.radius, density, L.material);
+      p.inv_mass.back() = 0.0;  // part of the drum (Particles::fixed)
+      p.inv_inertia.back() = 0.0;
+      if (lines.size() < p.size()) lines.resize(p.size(), line);
+    }
+    if (!s.wall_history.empty() || !s.pairs.start.empty()) {
+      s.pairs = PairList{};  // a saved state's list does not know the beads: rebuilt (its pair history is lost)
+      s.wall_history.clear();
+      s.drum_slot.clear();
+      s.drum_history.clear();
+    }
+    return;
+  }
+  // A saved state with its layer: the same beads, the last ids.
+  L.first_id = static_cast<int32_t>(p.size() - L.size());
+  bool same = beads == L.size();
+  for (size_t i = 0; i < p.size() && same; ++i)
+    same = p.fixed(i) == (p.id[i] >= L.first_id) &&
+           (!p.fixed(i) || (p.radius[i] == L.radius && p.material[i] == L.material));
+  if (!same)
+    root.table("drum")->fail("wall_layer", fmt::format("does not match the {} wall beads of the saved state; give the "
+                                                       "[drum.wall_layer] it was run with",
+                                                       beads));
+}
+
 void read_drum(const TableReader& root, Model& m) {
   const auto t = root.table("drum");
   if (!t) return;
   t->allow_only({"radius", "length", "centre", "z_min", "ends", "material", "cap_material", "speed", "speed_schedule",
-                 "incline", "facets", "lifters"});
+                 "incline", "facets", "lifters", "wall_layer"});
   Drum d;
   d.radius = t->positive("radius");
   if (t->has("centre") && !finite_pair(t->array("centre"), d.centre_x, d.centre_y))
@@ -100,6 +183,7 @@ void read_drum(const TableReader& root, Model& m) {
     for (auto k : {"length", "z_min", "ends", "cap_material"})
       if (t->has(k)) t->fail(k, "applies to 3D drums only (dimension = 3)");
   }
+  read_wall_layer(*t, m, d);
   if (t->has("incline")) {
     // Tilt so that the +z end is lower: gravity gains +g sin(beta) along z
     // (thesis Table 3.8: (0, -9.81 cos 5, 9.81 sin 5)).
@@ -176,7 +260,8 @@ void read_fill(const TableReader& root, const Model& m, State& s, std::vector<in
     region.centre_x = m.drum->centre_x;
     region.centre_y = m.drum->centre_y;
     // Inside the lifters' tips (a prism's radius is its inscribed circle's).
-    region.radius = m.drum->radius - (m.drum->lifters.count > 0 ? m.drum->lifters.height : 0.0);
+    region.radius = m.drum->radius - (m.drum->lifters.count > 0 ? m.drum->lifters.height : 0.0) -
+                    2.0 * m.drum->wall_layer.radius;  // and inside a wall layer
     region.z_min = m.drum->z_min;
     region.z_max = m.drum->z_min + m.drum->length;
   } else if (shape == "disc" || shape == "cylinder") {
@@ -280,6 +365,7 @@ void check_inside_drum(const Scenario& sc, const std::vector<int>& lines, bool c
   const Particles& p = sc.state.particles;
   const bool axial_ends = m.dimension == 3 && (d.ends == DrumEnds::caps || !m.domain.periodic[2]);
   for (size_t i = 0; i < p.size(); ++i) {
+    if (p.fixed(i)) continue;  // a wall bead: placed on the wall
     const double rho = std::hypot(p.x[i] - d.centre_x, p.y[i] - d.centre_y);
     const double r = centres_only ? 0.0 : p.radius[i];
     const bool radial = !(rho + r <= d.radius);

@@ -57,7 +57,7 @@ std::pair<int64_t, int64_t> first_overlap(const Model& m, const Particles& p) {
       auto it = std::lower_bound(keyed.begin(), keyed.end(), std::pair<Key, int64_t>{k, -1});
       for (; it != keyed.end() && it->first == k; ++it) {
         const size_t j = static_cast<size_t>(it->second);
-        if (j <= i) continue;
+        if (j <= i || (p.fixed(i) && p.fixed(j))) continue;  // two wall beads: one rigid body
         const double dx = image.fold(0, p.x[j] - p.x[i]), dy = image.fold(1, p.y[j] - p.y[i]),
                      dz = image.fold(2, p.z[j] - p.z[i]);
         const double reach = p.radius[i] + p.radius[j];

@@ -121,9 +121,10 @@ void check_pairs_defined(const TableReader& root, const Model& m, const State& s
                          const std::vector<int>& particle_lines, const std::vector<int>& wall_lines) {
   const size_t nm = m.materials.size();
   const auto material_tables = tables_of(root, "material");
-  std::vector<int> first(nm, -1);  // first particle of each material
+  std::vector<int> first(nm, -1);  // first particle of each material (the bed's: wall beads touch only the bed)
   for (size_t i = 0; i < s.particles.size(); ++i)
-    if (first[s.particles.material[i]] < 0) first[s.particles.material[i]] = static_cast<int>(i);
+    if (first[s.particles.material[i]] < 0 && !s.particles.fixed(i))
+      first[s.particles.material[i]] = static_cast<int>(i);
   // Line of the table that put particles of material k in the run (its [[material]] if unknown).
   auto source_line = [&](size_t k) {
     const int line = particle_lines.empty() ? 0 : particle_lines[first[k]];
@@ -154,6 +155,11 @@ void check_pairs_defined(const TableReader& root, const Model& m, const State& s
     for (const auto& [wm, what] : surfaces)
       for (size_t a = 0; a < nm; ++a)
         if (first[a] >= 0) need(a, wm, drum->line(), fmt::format("particles of '{}' can touch {}", m.materials[a].name, what));
+    if (m.drum->wall_layer.size() > 0)
+      for (size_t a = 0; a < nm; ++a)
+        if (first[a] >= 0)
+          need(a, m.drum->wall_layer.material, drum->table("wall_layer")->line(),
+               fmt::format("particles of '{}' can touch the wall layer's beads", m.materials[a].name));
   }
 }
 
@@ -215,6 +221,7 @@ void read_initial(const TableReader& init, const TableReader& root, const Model&
       init.fail("checkpoint", fmt::format("particle number {} out of range", p.id[i]));
     const double mass = m.materials[p.material[i]].density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
     p.mass[i] = mass;
+    if (p.fixed(i)) continue;  // a wall bead stays the drum's (boundary/wall_layer.hpp)
     p.inv_mass[i] = 1.0 / mass;
     p.inv_inertia[i] = 1.0 / (0.4 * mass * r * r);
   }
@@ -423,19 +430,28 @@ Scenario parse_scenario(const std::string& text, const std::string& file, State*
     read_particles(root, m, sc.state, particle_lines);
     if (sc.state.particles.size() == 0) root.fail("particle", "or [fill] is required: the run has no particles");
   }
+  scenario_sections::add_wall_layer(root, m, sc.state, particle_lines);
+  if (!(m.drum && m.drum->wall_layer.size() > 0))
+    for (size_t i = 0; i < sc.state.particles.size(); ++i)
+      if (sc.state.particles.fixed(i))
+        root.fail(saved ? "drum" : "initial",
+                  "the saved state has wall beads (a [drum.wall_layer]); this scenario has none");
   check_pairs_defined(root, m, sc.state, defined, particle_lines, wall_lines);
 
   // Time step: a fraction of the Rayleigh critical step (A.48-A.49), or given.
   const Particles& p = sc.state.particles;
   std::vector<double> smallest(m.materials.size(), 0.0);
   double r_min = std::numeric_limits<double>::infinity(), d_sum = 0.0;
+  size_t bed = 0;
   for (size_t i = 0; i < p.size(); ++i) {
     double& s = smallest[p.material[i]];
     s = s > 0.0 ? std::min(s, p.radius[i]) : p.radius[i];
     r_min = std::min(r_min, p.radius[i]);
+    if (p.fixed(i)) continue;  // the bed's mean, without wall beads
     d_sum += 2.0 * p.radius[i];
+    ++bed;
   }
-  sc.mean_diameter = d_sum / double(p.size());
+  sc.mean_diameter = d_sum / double(bed);
   sc.critical_time_step = critical_time_step(m.materials, smallest);
   if (sim->has("time_step") && sim->has("time_step_fraction"))
     sim->fail("time_step_fraction", "and time_step both set the step; give one");

@@ -24,6 +24,9 @@ SpeedSchedule read_speed(const TableReader& t, std::string_view constant_key, st
 void check_drum_shape(const TableReader& root, const Scenario& sc);
 // [drum] into m.drum (and a periodic z axis for a periodic 3D drum; the incline rotates gravity).
 void read_drum(const TableReader& root, Model& m);
+// [drum.wall_layer]'s beads into the state (after the bed: the last ids), or
+// checked against a saved state's; sets m.drum->wall_layer.first_id.
+void add_wall_layer(const TableReader& root, Model& m, State& s, std::vector<int>& lines);
 // [fill]: random placement appended to the state; `lines` gets the table's line per particle.
 void read_fill(const TableReader& root, const Model& m, State& s, std::vector<int>& lines);
 // [[spray]] tables into m.sprays (spray_sections.cpp); after read_drum (a source must lie in the drum).

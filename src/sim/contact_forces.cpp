@@ -125,6 +125,12 @@ struct ContactEvaluator::Impl {
       geo.relative_spin = q.spin(i) - q.spin(j);
       geo.rolling_inertia = pair_rolling_inertia(mass_i, ri, q.inv_inertia[i], q.mass[j], rj, q.inv_inertia[j]);
     }
+    if (q.fixed(i) || q.fixed(j)) {  // a wall bead: as the step (boundary/wall_layer.hpp)
+      if (q.fixed(i) && q.fixed(j)) return r;
+      const int32_t f = q.fixed(i) ? j : i;
+      geo.effective_mass = q.mass[f];
+      geo.rolling_inertia = wall_rolling_inertia(q.mass[f], q.radius[f], q.inv_inertia[f]);
+    }
     const ContactForce cf = contact_force(pp, geo, dt, h);
     r.touching = cf.open;
     r.force = cf.force;
@@ -243,6 +249,7 @@ struct ContactEvaluator::Impl {
 
   // Walls and drum of particle i in the step's order, added to f and m (and the drum load).
   void surfaces(int32_t i, Vec3& f, Vec3& m, std::vector<WallContact>* out, Vec3* load, double* axial) const {
+    if (p->fixed(i)) return;  // a wall bead touches the bed only
     Vec3 fw, mw, l;
     double a = 0.0;
     const auto add = [&](const SurfaceResult& r) {
@@ -308,6 +315,26 @@ ContactForces ContactEvaluator::all() const {
     out.force[i] = f;
     out.torque[i] = m;
   }
+  // The wall beads' loads on the drum, as the step's: minus what their
+  // contacts give the bed particles (sim/step.cpp: wall_bead_load).
+  if (e.model.drum)
+    for (size_t i = 0; i < n; ++i) {
+      if (!q.fixed(i)) continue;
+      const auto on_partner = [&](int64_t j, Vec3 force, double moment_z) {
+        const double dx = q.x[j] - e.model.drum->centre_x, dy = q.y[j] - e.model.drum->centre_y;
+        out.drum_force -= force;
+        out.drum_axial_torque -= dx * force.y - dy * force.x + moment_z;
+      };
+      for (int64_t sl = L.start[i]; sl < L.start[i + 1]; ++sl)
+        on_partner(L.partner[sl], -1.0 * slot[sl].force,
+                   q.radius[L.partner[sl]] * slot[sl].moment.z - slot[sl].rolling.z);
+      for (int64_t r = L.reverse_start[i]; r < L.reverse_start[i + 1]; ++r) {
+        const int64_t sl = L.reverse_slot[r];
+        if (!slot[sl].touching) continue;
+        const int64_t j = std::upper_bound(L.start.begin(), L.start.end(), sl) - L.start.begin() - 1;
+        on_partner(j, slot[sl].force, q.radius[j] * slot[sl].moment.z + slot[sl].rolling.z);
+      }
+    }
   return out;
 }
 

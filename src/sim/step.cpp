@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "boundary/drum.hpp"
+#include "boundary/wall_layer.hpp"
 #include "contact/pair_force.hpp"
 #include "core/error.hpp"
 #include "core/periodic.hpp"
@@ -105,6 +106,50 @@ ParticleRange thread_range(const PairList& L, int64_t n, int t, int nt) {
 // prepare(): below it the arrays fit in cache and the order is kept.
 constexpr size_t kSortThreshold = 1024;
 
+// The load wall bead i passes to the drum (boundary/wall_layer.hpp): minus
+// the forces its contacts put on the bed particles, and about the axis minus
+// their torques (the moments about their own centres included), so that the
+// drum's load balances the bed's momentum and angular momentum exactly.
+DrumLoad wall_bead_load(const Drum& d, const Particles& p, const PairList& L, int64_t i) {
+  DrumLoad load;
+  const auto on_partner = [&](int64_t j, Vec3 force, double moment_z) {
+    const double dx = p.x[j] - d.centre_x, dy = p.y[j] - d.centre_y;
+    load.fx -= force.x;
+    load.fy -= force.y;
+    load.fz -= force.z;
+    load.axial_torque -= dx * force.y - dy * force.x + moment_z;
+  };
+  for (int64_t sl = L.start[i]; sl < L.start[i + 1]; ++sl) {  // i first: the partner gets -force
+    const PairOutput& o = L.output[sl];
+    const int64_t j = L.partner[sl];
+    on_partner(j, -1.0 * o.force, p.radius[j] * o.moment.z - o.rolling.z);
+  }
+  for (int64_t q = L.reverse_start[i]; q < L.reverse_start[i + 1]; ++q) {
+    const int64_t sl = L.reverse_slot[q];
+    if (!L.active[sl]) continue;
+    const PairOutput& o = L.output[sl];
+    const auto it = std::upper_bound(L.start.begin(), L.start.end(), sl);  // the slot's owner
+    const int64_t j = it - L.start.begin() - 1;
+    on_partner(j, o.force, p.radius[j] * o.moment.z + o.rolling.z);
+  }
+  return load;
+}
+
+// The wall beads moved to the drum's new angle, at the speed of the next
+// step; returns the largest squared move since the list was built.
+double move_wall_layer(const Model& model, State& s) {
+  Particles& p = s.particles;
+  const PairList& L = s.pairs;
+  place_wall_layer(model, s.drum_angle, s.time, p);
+  double move2 = 0.0;
+  for (size_t i = 0; i < p.size(); ++i)
+    if (p.fixed(i)) {
+      const double mx = p.x[i] - L.x0[i], my = p.y[i] - L.y0[i], mz = p.z[i] - L.z0[i];
+      move2 = std::max(move2, mx * mx + my * my + mz * mz);
+    }
+  return move2;
+}
+
 // The pair contacts of particles [lo, hi): every slot (i, j) of their half
 // lists, in slot order. A slot whose contact is open (touching, or held
 // beyond touching by an adhesive law) gets its force in output[slot] and
@@ -117,10 +162,11 @@ constexpr size_t kSortThreshold = 1024;
 // accumulators (the gather adds the slots where it is the partner). `deep`
 // gets the smallest i of a contact overlapping beyond the smaller radius.
 void pair_contacts(const Model& model, const PeriodicImage& image, double dt, Particles& p, PairList& L,
-                   int64_t lo, int64_t hi, int64_t& deep) {
+                   int64_t lo, int64_t hi, bool layer, int64_t& deep) {
   MdBatch batch;
   for (int64_t i = lo; i < hi; ++i) {
     const double xi = p.x[i], yi = p.y[i], zi = p.z[i], ri = p.radius[i], mass_i = p.mass[i];
+    const bool fixed_i = layer && p.fixed(i);
     const Vec3 vi = p.velocity(i), wi = p.spin(i);
     const int32_t mi = p.material[i];
     for (int64_t sl = L.start[i]; sl < L.start[i + 1]; ++sl) {
@@ -149,6 +195,14 @@ void pair_contacts(const Model& model, const PeriodicImage& image, double dt, Pa
       if (pp.laws.rolling != 0) {
         geo.relative_spin = wi - p.spin(j);
         geo.rolling_inertia = pair_rolling_inertia(mass_i, ri, p.inv_inertia[i], p.mass[j], rj, p.inv_inertia[j]);
+      }
+      if (layer && (fixed_i || p.fixed(j))) [[unlikely]] {
+        // A bead of the wall layer is part of the drum: m* and I_r of the
+        // free particle alone, as on a wall. Two beads are one rigid body.
+        if (fixed_i && p.fixed(j)) continue;
+        const int64_t f = fixed_i ? j : i;
+        geo.effective_mass = p.mass[f];
+        geo.rolling_inertia = wall_rolling_inertia(p.mass[f], p.radius[f], p.inv_inertia[f]);
       }
       ContactHistory& h = L.history[sl];
       // Laws evaluated in lanes are queued after their normal step; the
@@ -237,6 +291,7 @@ void prepare(const Model& model, State& s) {
   // A fresh state (no list built yet) is put in cell order for cache use;
   // particles.id keeps each particle's number.
   if (s.pairs.start.empty() && p.size() >= kSortThreshold) sort_particles_by_cell(model, p);
+  place_wall_layer(model, s.drum_angle, s.time, p);
   s.wall_history.assign(model.walls.size() * p.size(), ContactHistory{});
   s.wall_active.assign(s.wall_history.size(), 0);
   s.drum_slot.clear();
@@ -250,6 +305,7 @@ void prepare(const Model& model, State& s) {
 
 void adopt(const Model& model, State& s) {
   const size_t n = s.particles.size();
+  place_wall_layer(model, s.drum_angle, s.time, s.particles);
   if (s.wall_history.size() != model.walls.size() * n) s.wall_history.assign(model.walls.size() * n, ContactHistory{});
   if (!model.drum || (s.drum_slot.size() != n && s.drum_history.size() != size_t(drum_slots(*model.drum)) * n)) {
     s.drum_slot.clear();  // none, or not this state's: fresh drum contacts
@@ -277,6 +333,8 @@ void advance(const Model& model, State& s, int64_t steps) {
   const Drum* drum = model.drum ? &*model.drum : nullptr;
   const int64_t drum_slot_count = drum ? drum_slots(*drum) : 0;
   const bool rolling = has_rolling(model);
+  const bool layer = drum && drum->wall_layer.size() > 0;
+  if (layer) place_wall_layer(model, s.drum_angle, s.time, p);  // the beads as this stage's drum moves them
   if (L.start.size() != p.size() + 1) {
     s.pair_list_stale = true;  // never built for these particles
   } else if (L.active.size() != L.partner.size() || L.output.size() != L.partner.size() ||
@@ -314,8 +372,13 @@ void advance(const Model& model, State& s, int64_t steps) {
       // Pair forces: each slot's force to the slot, each particle's sum over
       // its own slots to its accumulators (no races).
       for (int64_t lo = range.first; lo < range.last; lo += kBlock)
-        pair_contacts(model, image, dt, p, L, lo, std::min(range.last, lo + kBlock), deep);
+        pair_contacts(model, image, dt, p, L, lo, std::min(range.last, lo + kBlock), layer, deep);
 #pragma omp barrier
+      if (layer) {  // the wall beads' loads, from the positions before any moves (the for's barrier)
+#pragma omp for schedule(static)
+        for (int64_t i = 0; i < n; ++i)
+          if (p.fixed(i)) s.drum_load[i] = wall_bead_load(*drum, p, L, i);
+      }
 #pragma omp master
       t_pairs_done = omp_get_wtime();
       // Per-particle pass, block by block: (a) the slots where i is the
@@ -351,6 +414,7 @@ void advance(const Model& model, State& s, int64_t steps) {
         const double tb = omp_get_wtime();
         if (n_walls > 0 || drum) {
           for (int64_t i = lo; i < hi; ++i) {
+            if (layer && p.fixed(i)) continue;  // part of the drum: its load is set above
             Vec3 f, m;
             for (size_t w = 0; w < n_walls; ++w)
               if (!wall_contact(model, model.walls[w], p, i, s.time, s.wall_history[w * n + i],
@@ -369,6 +433,7 @@ void advance(const Model& model, State& s, int64_t steps) {
         my_walls += omp_get_wtime() - tb;
         for (int64_t i = lo; i < hi; ++i) {
           const double im = p.inv_mass[i], ii = p.inv_inertia[i];
+          if (layer && im == 0.0) continue;  // a wall bead: moved with the drum after the step
           double vx = keep * p.vx[i] + dt_eff * (p.fx[i] * im + g.x);
           double vy = keep * p.vy[i] + dt_eff * (p.fy[i] * im + g.y);
           double vz = keep * p.vz[i] + dt_eff * (p.fz[i] * im + g.z);
@@ -403,6 +468,7 @@ void advance(const Model& model, State& s, int64_t steps) {
     s.timing.integration += (t2 - t_pairs_done) - t_gather - t_walls;
     if (drum) s.drum_angle += drum_angle_increment(drum->speed, stage_time, stage_time + dt);
     s.time += dt;
+    if (layer) max_move2 = std::max(max_move2, move_wall_layer(model, s));
     ++s.step;
     s.pair_list_stale = max_move2 > stale_limit;
     if (bad < n || deep < n) {
@@ -420,6 +486,7 @@ double kinetic_energy(const State& s) {
   const Particles& p = s.particles;
   double e = 0.0;
   for (size_t i = 0; i < p.size(); ++i) {
+    if (p.fixed(i)) continue;  // a wall bead: the drum's
     e += 0.5 * p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]);
     e += 0.5 * p.inertia(i) * (p.wx[i] * p.wx[i] + p.wy[i] * p.wy[i] + p.wz[i] * p.wz[i]);
   }

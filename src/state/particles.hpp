@@ -31,6 +31,10 @@ struct Particles {
   Vec3 force(size_t i) const { return {fx[i], fy[i], fz[i]}; }
   Vec3 torque(size_t i) const { return {tx[i], ty[i], tz[i]}; }
   double inertia(size_t i) const { return 1.0 / inv_inertia[i]; }
+  // A bead of the drum's wall layer (model/drum.hpp: WallLayer): infinite
+  // mass and inertia (it is part of the drum), moved with the drum, not
+  // integrated; left out of the bed's statistics.
+  bool fixed(size_t i) const { return inv_mass[i] == 0.0; }
 
   // Append a solid sphere of the given density.
   void add(Vec3 position, Vec3 velocity, Vec3 spin, double radius, double density, int material);
@@ -38,5 +42,12 @@ struct Particles {
   void permute(const std::vector<int32_t>& order);
   size_t bytes() const;
 };
+
+// 1 for each wall bead, 0 for the bed: the frames' "wall_layer" field.
+inline std::vector<int32_t> wall_layer_flags(const Particles& p) {
+  std::vector<int32_t> f(p.size(), 0);
+  for (size_t i = 0; i < p.size(); ++i) f[i] = p.fixed(i) ? 1 : 0;
+  return f;
+}
 
 }  // namespace drumdem

@@ -116,6 +116,59 @@ duration = 0.01
 drum_speed = 10.0
 )";
 
+// A 2D drum (radius 0.1 m at (0.01, -0.02)) with a regular wall layer of
+// 4 mm beads 4.2 mm apart (too close for a 3 mm disc to reach the smooth
+// wall between them), soft glass, a dashpot; PARTICLES is replaced by
+// [[particle]] tables or a [fill] (boundary/wall_layer.hpp's tests).
+inline const std::string rough_drum_2d = R"([simulation]
+dimension = 2
+time_step_fraction = 0.2
+gravity = [0.0, -9.81, 0.0]
+
+[[material]]
+name = "glass"
+youngs_modulus = 1.0e7
+poisson_ratio = 0.25
+density = 2500.0
+
+[[material]]
+name = "bead"
+youngs_modulus = 2.0e7
+poisson_ratio = 0.25
+density = 2500.0
+
+[[contact]]
+materials = ["glass", "glass"]
+normal = "hertz"
+tangential = "mindlin_no_slip"
+friction = 0.5
+restitution = 0.5
+
+[[contact]]
+materials = ["glass", "bead"]
+normal = "hertz"
+tangential = "mindlin_no_slip"
+friction = 0.5
+restitution = 0.5
+
+[drum]
+radius = 0.1
+centre = [0.01, -0.02]
+material = "glass"
+
+[drum.wall_layer]
+diameter = 0.004
+material = "bead"
+spacing = 0.0042
+
+PARTICLES
+
+[[stage]]
+name = "turn"
+duration = 1.0
+drum_speed = 2.0
+)";
+
 // `text` with the first `from` replaced by `to` (the test fails if `from` is absent).
 inline std::string edited(std::string text, const std::string& from, const std::string& to) {
   const size_t at = text.find(from);
