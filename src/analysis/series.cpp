@@ -55,12 +55,21 @@ FrameSeries frame_series(const FrameView& v) {
   }
   // Torque of the bed on the drum about its axis: the reaction -T of each
   // drum-wall and cap contact's tangential force T (on the particle) at its
-  // contact point; the normal forces are radial or axial (no moment).
+  // contact point; the normal forces are radial or axial (no moment), but
+  // not on a lifter's faces or a wall bead (its normal, particle to contact
+  // point, is not radial): there the whole reaction's moment.
   double torque = 0.0;
   const int32_t drum0 = v.model.drum_wall();
   for (const Frame::Wall& c : f.walls) {
     if (c.wall < drum0) continue;
-    torque += (c.point.x - v.cx) * (-c.tangential.y) - (c.point.y - v.cy) * (-c.tangential.x);
+    Vec3 on_drum = -1.0 * c.tangential;
+    if (c.wall == drum0 + 3 || c.bead) {
+      const int32_t i = v.index(c.particle);
+      Vec3 n = c.point - p.position(i);
+      const double len = norm(n);
+      if (len > 0.0) on_drum += (c.normal_force / len) * n;
+    }
+    torque += (c.point.x - v.cx) * on_drum.y - (c.point.y - v.cy) * on_drum.x;
   }
   s.drive_torque = -torque;
   s.drive_power = -torque * v.omega;

@@ -408,6 +408,7 @@ Frame bed_frame(Frame f, const FrameModel& model) {
     w.tangential = a ? -1.0 * c.tangential : c.tangential;
     w.overlap = c.overlap;
     w.point = all.position(i) + (all.radius[i] - 0.5 * c.overlap) * n;
+    w.bead = true;
     f.walls.push_back(w);
   }
   f.pairs = std::move(pairs);

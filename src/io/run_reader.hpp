@@ -71,6 +71,7 @@ struct Frame {
     Vec3 tangential;            // N, total, on the particle
     double overlap = 0.0;       // m
     Vec3 point;                 // contact point, m
+    bool bead = false;          // a contact with a wall bead (bed_frame): not radial, its normal force turns the drum
   };
   std::vector<Pair> pairs;
   std::vector<Wall> walls;

@@ -15,6 +15,7 @@
 #include "analysis/fields.hpp"
 #include "analysis/mixing.hpp"
 #include "analysis/regime.hpp"
+#include "analysis/series.hpp"
 #include "analysis/steady_state.hpp"
 #include "analysis/tracers.hpp"
 #include "analysis/wall_region.hpp"
@@ -24,6 +25,28 @@ namespace drumdem {
 namespace {
 
 constexpr double pi = std::numbers::pi;
+
+// The drive torque of analyze's series: a smooth wall's normal force is
+// radial (no moment), a lifter's face or a wall bead's is not: the whole
+// reaction at the contact point turns the drum.
+TEST(FlowAnalysis, DriveTorqueIncludesTheNormalForceOnLiftersAndBeads) {
+  FrameModel m;
+  m.drum = FrameModel::Drum{0.0, 0.0, 0.1, 0.0, 0.0, false};
+  Frame f;
+  f.drum_speed = 1.0;
+  f.particles.add({0.09, 0.0, 0.0}, {}, {}, 0.005, 2500, 0);  // id 0
+  f.particles.id[0] = 0;
+  // Contact point above the centre: normal (0, 1), normal force 2 N, tangential 0.5 N along -x.
+  Frame::Wall c{0, m.drum_wall() + 3, 2.0, {-0.5, 0.0, 0.0}, 1e-4, {0.09, 0.0049, 0.0}};
+  f.walls = {c};
+  const auto torque = [&]() { return frame_series(FrameView(f, m)).drive_torque; };
+  // On the drum: N n - T = (0.5, 2): moment about the axis 0.09 * 2 - 0.0049 * 0.5; the drive torque is minus it.
+  EXPECT_NEAR(torque(), -(0.09 * 2.0 - 0.0049 * 0.5), 1e-15);
+  f.walls[0].wall = m.drum_wall();  // the smooth wall: the tangential force alone
+  EXPECT_NEAR(torque(), -(-0.0049 * 0.5), 1e-15);
+  f.walls[0].bead = true;  // a wall bead (bed_frame): the whole reaction again
+  EXPECT_NEAR(torque(), -(0.09 * 2.0 - 0.0049 * 0.5), 1e-15);
+}
 
 TEST(FlowAnalysis, PlantedSurfaceAt30DegreesGivesRepose30) {
   const test::SyntheticBed b = test::synthetic_bed(30.0, 0.03, 1.0, test::rigid(1.0));
