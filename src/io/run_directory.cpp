@@ -26,9 +26,11 @@ namespace {
 
 // Files and folders a run writes (runner, render); `*.chk` and `*.tmp` besides.
 constexpr const char* output_names[] = {
-    "run.toml",      "scenario.toml",  "source.txt",   "checkpoint.bin", "monitors.csv",      "frames.csv",
-    "particles.csv", "contacts.csv",   "wall_contacts.csv", "trajectory.h5", "particles.pvd", "contacts.pvd",
-    "frames",        "images",         "granules.csv", "bond_events.csv",
+    "run.toml",          "scenario.toml", "source.txt",    "checkpoint.bin",
+    "monitors.csv",      "frames.csv",    "particles.csv", "contacts.csv",
+    "wall_contacts.csv", "trajectory.h5", "particles.pvd", "contacts.pvd",
+    "drum.pvd",          "frames",        "images",        "granules.csv",
+    "bond_events.csv",
 };
 
 bool is_output_name(const std::string& name) {

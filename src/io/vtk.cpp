@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <string_view>
 
+#include "boundary/drum_outline.hpp"
 #include "io/atomic_file.hpp"
 
 namespace drumdem {
@@ -169,6 +170,46 @@ void write_contacts_vtp(const std::filesystem::path& path, const State& s, const
   out += "      </CellData>\n";
   points(out, s.particles, enc);
   cells(out, "Lines", lines, 2, enc);
+  out += end_piece;
+  write_file_atomic(path, out, false, "vtk");
+}
+
+void write_drum_vtp(const std::filesystem::path& path, const Model& model, const State& s, VtkEncoding enc) {
+  std::vector<double> xyz;
+  std::vector<int64_t> connectivity, offsets;
+  std::vector<int32_t> part;
+  const auto loop = [&](const OutlinePoint* q, size_t n, double z, int32_t what) {  // a closed polyline
+    const int64_t first = static_cast<int64_t>(xyz.size() / 3);
+    for (size_t k = 0; k < n; ++k) xyz.insert(xyz.end(), {q[k].x, q[k].y, z});
+    for (size_t k = 0; k <= n; ++k) connectivity.push_back(first + static_cast<int64_t>(k % n));
+    offsets.push_back(static_cast<int64_t>(connectivity.size()));
+    part.push_back(what);
+  };
+  if (model.drum) {
+    const Drum& d = *model.drum;
+    const std::vector<double> ends =
+        model.dimension == 3 ? std::vector<double>{d.z_min, d.z_min + d.length} : std::vector<double>{0.0};
+    const std::vector<OutlinePoint> wall = drum_wall_outline(d, s.drum_angle);
+    for (double z : ends) {
+      loop(wall.data(), wall.size(), z, 0);
+      for (int j = 0; j < d.lifters.count; ++j) {
+        const auto bar = lifter_outline(d, s.drum_angle, j);
+        loop(bar.data(), bar.size(), z, 1);
+      }
+    }
+  }
+  std::string out;
+  begin(out, s.time, xyz.size() / 3, 0, part.size());
+  out += "      <CellData Scalars=\"part\">\n";
+  data_array(out, "part", part, 1, enc);
+  out += "      </CellData>\n";
+  out += "      <Points>\n";
+  data_array(out, "", xyz, 3, enc);
+  out += "      </Points>\n";
+  out += "      <Lines>\n";
+  data_array(out, "connectivity", connectivity, 1, enc);
+  data_array(out, "offsets", offsets, 1, enc);
+  out += "      </Lines>\n";
   out += end_piece;
   write_file_atomic(path, out, false, "vtk");
 }

@@ -11,6 +11,11 @@
 //   data normal_force (total, N), tangential_force (|T| total, N), overlap
 //   (m). Contacts across a periodic boundary are omitted (the line would
 //   span the box).
+// Drum file: the drum's cross-section at the frame's drum angle, at both
+//   ends in 3D (z = 0 in 2D): the wall (a prism's polygon, or a cylinder as
+//   a 96-sided one) and each lifter's bar, as closed polylines
+//   (boundary/drum_outline.hpp); cell data part (0 wall, 1 lifter). No cells
+//   without a drum.
 #pragma once
 #include <filesystem>
 #include <string>
@@ -30,6 +35,8 @@ void write_particles_vtp(const std::filesystem::path& path, const State& state,
                          VtkEncoding encoding = VtkEncoding::base64);
 void write_contacts_vtp(const std::filesystem::path& path, const State& state, const ContactForces& contacts,
                         VtkEncoding encoding = VtkEncoding::base64);
+void write_drum_vtp(const std::filesystem::path& path, const Model& model, const State& state,
+                    VtkEncoding encoding = VtkEncoding::base64);
 inline void write_contacts_vtp(const std::filesystem::path& path, const Model& model, const State& state,
                                VtkEncoding encoding = VtkEncoding::base64) {
   write_contacts_vtp(path, state, contact_forces(model, state), encoding);

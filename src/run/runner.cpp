@@ -40,6 +40,8 @@ constexpr const char* monitors_header =
     "drive_torque_N_m,drive_power_W,bed_angular_velocity_rad_s,wall_slip_ratio,filling_angle_deg,fill_fraction,"
     "repose_deg,critical_wall_friction,wall_friction";
 constexpr const char* frames_header = "frame,time_s,step,stage,particles_file,contacts_file\n";
+// Frame k's drum file (io/vtk.hpp: write_drum_vtp), beside its particles and contacts.
+std::string drum_frame_file(int64_t k) { return fmt::format("frames/drum_{:06d}.vtp", k); }
 
 // Progress on a terminal (one rewritten line) or as periodic log lines.
 class ProgressLine {
@@ -77,6 +79,7 @@ struct Outputs {
   std::unique_ptr<CsvRecorder> records;
   CsvFile monitors, frames;
   std::unique_ptr<Hdf5FrameWriter> hdf5;
+  std::unique_ptr<PvdSeries> drum_pvd;
   std::unique_ptr<PvdSeries> particles_pvd, contacts_pvd;
   CsvFile granules, bond_events;  // granulation runs (sprays) only
   std::vector<BondEvent> events;  // bond events not yet written
@@ -110,6 +113,11 @@ void write_frame(Outputs& o, const Scenario& sc, const Model& model, State& s, c
     write_contacts_vtp(dir / cf, s, contacts);
     o.particles_pvd->add(s.time, dir / pf);
     o.contacts_pvd->add(s.time, dir / cf);
+    if (model.drum) {  // the drum's shape at this frame's angle, for ParaView
+      const fs::path df = dir / drum_frame_file(k);
+      write_drum_vtp(df, model, s);
+      o.drum_pvd->add(s.time, df);
+    }
   }
   if (o.hdf5) o.hdf5->write_frame(model, s, contacts, sc.stages[s.progress.stage].name);
   if (o.granules) o.granules.write(granules_csv_row(s.time, find_granules(model, s), s.particles));
@@ -138,12 +146,15 @@ void save_checkpoint(Outputs& o, State& s, const fs::path& path) {
   write_checkpoint(path, s);
 }
 
-// Rebuild a .pvd series from frames.csv (resume).
-void reload_pvd(const fs::path& dir, PvdSeries& particles, PvdSeries& contacts) {
+// Rebuild the .pvd series from frames.csv (resume); the drum's files go by
+// frame number.
+void reload_pvd(const fs::path& dir, PvdSeries& particles, PvdSeries& contacts, PvdSeries& drum) {
   for (const FrameIndexRow& row : read_frame_index(dir / "frames.csv")) {
     if (row.particles_file.empty()) continue;
     particles.add(row.time, dir / row.particles_file);
     contacts.add(row.time, dir / row.contacts_file);
+    std::error_code ec;
+    if (fs::exists(dir / drum_frame_file(row.frame), ec)) drum.add(row.time, dir / drum_frame_file(row.frame));
   }
 }
 
@@ -179,9 +190,10 @@ void open_outputs(Outputs& o, const Scenario& sc, const State& s, const fs::path
   }
   o.particles_pvd = std::make_unique<PvdSeries>(dir / "particles.pvd");
   o.contacts_pvd = std::make_unique<PvdSeries>(dir / "contacts.pvd");
+  o.drum_pvd = std::make_unique<PvdSeries>(dir / "drum.pvd");
   if (resume) {
     o.frames.flush_and_tell();
-    reload_pvd(dir, *o.particles_pvd, *o.contacts_pvd);
+    reload_pvd(dir, *o.particles_pvd, *o.contacts_pvd, *o.drum_pvd);
   }
 }
 

@@ -351,6 +351,57 @@ TEST(Vtk, ContactsFileHasOneLinePerContactInsideTheBox) {
   }
 }
 
+// The drum file: the wall's polygon (a prism's corners) and each lifter's
+// bar at both ends, at the state's drum angle, for ParaView.
+TEST(Vtk, DrumFileHoldsThePrismAndItsLiftersAtTheDrumAngle) {
+  const fs::path dir = scratch_dir();
+  Model m;
+  m.dimension = 3;
+  Drum d;
+  d.centre_x = 0.06;
+  d.centre_y = 0.05;
+  d.radius = 0.05;
+  d.length = 0.02;
+  d.facets = 5;
+  d.lifters.count = 2;
+  d.lifters.height = 0.01;
+  d.lifters.width = 0.004;
+  m.drum = d;
+  State s;
+  s.drum_angle = 0.7;
+  s.time = 1.5;
+  write_drum_vtp(dir / "d.vtp", m, s, VtkEncoding::ascii);
+  const std::string xml = read_text(dir / "d.vtp");
+  ASSERT_TRUE(well_formed_xml(xml));
+  EXPECT_EQ(attribute(xml, "NumberOfLines"), "6");    // wall + 2 lifters, at each end
+  EXPECT_EQ(attribute(xml, "NumberOfPoints"), "26");  // (5 + 2 x 4) x 2
+  std::istringstream part(array_text(xml, "part"));
+  std::vector<int> parts{std::istream_iterator<int>(part), std::istream_iterator<int>()};
+  EXPECT_EQ(parts, (std::vector<int>{0, 1, 1, 0, 1, 1}));
+  // Corner 0 (between facets 0 and 1) at R / cos(pi / 5) and drum angle + pi / 5; the far end at z = length.
+  const size_t points = xml.find("<Points>");
+  ASSERT_NE(points, std::string::npos);
+  const size_t open = xml.find('>', xml.find("<DataArray", points)) + 1;
+  std::istringstream in(xml.substr(open, xml.find("</DataArray>", open) - open));
+  std::vector<double> xyz{std::istream_iterator<double>(in), std::istream_iterator<double>()};
+  ASSERT_EQ(xyz.size(), 78u);
+  const double pi = std::acos(-1.0), reach = d.radius / std::cos(pi / 5), a = 0.7 + pi / 5;
+  EXPECT_NEAR(xyz[0], d.centre_x + reach * std::cos(a), 1e-12);
+  EXPECT_NEAR(xyz[1], d.centre_y + reach * std::sin(a), 1e-12);
+  EXPECT_EQ(xyz[2], 0.0);
+  EXPECT_EQ(xyz[3 * 13 + 2], d.length);
+  // Lifter 0's foot on the wall at the drum angle (offset 0, no lean).
+  EXPECT_NEAR(xyz[3 * 5], d.centre_x + d.radius * std::cos(0.7) - 0.002 * std::sin(0.7), 1e-12);
+  // A 2D model: one section, at z = 0; a cylinder: a 96-sided polygon.
+  m.dimension = 2;
+  m.drum->facets = 0;
+  m.drum->lifters.count = 0;
+  write_drum_vtp(dir / "d2.vtp", m, s, VtkEncoding::ascii);
+  const std::string flat = read_text(dir / "d2.vtp");
+  EXPECT_EQ(attribute(flat, "NumberOfLines"), "1");
+  EXPECT_EQ(attribute(flat, "NumberOfPoints"), "96");
+}
+
 TEST(Vtk, PvdSeriesListsEveryFrameRelativeToItsDirectory) {
   const fs::path dir = scratch_dir();
   Scene a = gas();
