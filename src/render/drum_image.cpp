@@ -57,7 +57,8 @@ ImageLayout image_layout(const Model& model, const Particles& p, int size, const
     const Vec3 c{model.drum->centre_x, model.drum->centre_y, 0.0};
     L.cx = camera.sx(c);
     L.cy = camera.sy(c);
-    half = 1.08 * model.drum->radius;
+    const Drum& d = *model.drum;  // a prism's corners reach R / cos(pi / N)
+    half = 1.08 * (d.facets > 0 ? d.radius / std::cos(std::numbers::pi / d.facets) : d.radius);
   } else {
     double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
     auto take = [&](Vec3 q, double r) {
@@ -66,10 +67,11 @@ ImageLayout image_layout(const Model& model, const Particles& p, int size, const
     };
     if (model.drum) {
       const Drum& d = *model.drum;
+      const double reach = d.facets > 0 ? d.radius / std::cos(std::numbers::pi / d.facets) : d.radius;
       for (int k = 0; k < 72; ++k) {
         const double phi = 2.0 * std::numbers::pi * k / 72.0;
         for (double z : {d.z_min, d.z_min + d.length})
-          take({d.centre_x + d.radius * std::cos(phi), d.centre_y + d.radius * std::sin(phi), z}, 0.0);
+          take({d.centre_x + reach * std::cos(phi), d.centre_y + reach * std::sin(phi), z}, 0.0);
       }
     }
     for (size_t i = 0; i < p.size(); ++i)
@@ -264,6 +266,19 @@ Image render_image(const Model& model, const Picture& pic, const RenderOptions& 
     colouring = arrows.colouring;
   } else if (st != RenderStyle::cnd) {
     colouring = colouring_of(st, o, fields, p, shown, omega, model.drum ? model.drum->radius : 0.0);
+  }
+
+  // The beads of a rough wall layer (a frame's wall_layer field, or in a
+  // state the fixed particles, inverse mass 0) turn with the drum: drawn in
+  // their own colour in the disc styles, not in the field's.
+  if (is_disc_style(st) && colouring.colour.size() == p.size()) {
+    const StoredField* layer = nullptr;
+    for (const StoredField& f : pic.fields)
+      if (f.name == "wall_layer" && f.columns == 1 && f.values.size() == p.size()) layer = &f;
+    const bool fixed = p.inv_mass.size() == p.size();
+    for (size_t i = 0; i < p.size(); ++i)
+      if ((layer && layer->values[i] == 1.0) || (fixed && p.inv_mass[i] == 0.0))
+        colouring.colour[i] = wall_layer_colour;
   }
 
   Image image(o.size);

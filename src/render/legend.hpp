@@ -16,6 +16,7 @@ void set_colour(cairo_t* cr, Rgb c);
 inline constexpr Rgb background{255, 255, 255};
 inline constexpr Rgb wall_colour{0, 0, 0};
 inline constexpr Rgb marker_colour{220, 30, 30};
+inline constexpr Rgb wall_layer_colour{125, 90, 60};  // beads of a rough wall layer, fixed to the drum
 inline constexpr Rgb outline_colour{60, 60, 60};
 inline constexpr Rgb faint_colour{175, 175, 175};      // particle outlines under arrows and contacts
 inline constexpr Rgb drum_back_colour{150, 150, 150};  // the far half of the drum in a 3D view

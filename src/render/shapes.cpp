@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "boundary/drum_outline.hpp"
+
 namespace drumdem::render {
 
 namespace {
@@ -89,16 +91,52 @@ Vec3 rim_point(const Drum& d, double phi, double z) {
 }
 }  // namespace
 
+namespace {
+// The wall's outline at depth z as a closed path (px).
+void wall_path(cairo_t* cr, const Drum& d, const ImageLayout& L, double angle, double z) {
+  const std::vector<OutlinePoint> wall = drum_wall_outline(d, angle);
+  cairo_new_sub_path(cr);
+  for (const OutlinePoint& q : wall) cairo_line_to(cr, L.px(Vec3{q.x, q.y, z}), L.py(Vec3{q.x, q.y, z}));
+  cairo_close_path(cr);
+}
+// Lifter j's bar at depth z as a closed path (px), from `from` behind its foot.
+void lifter_path(cairo_t* cr, const Drum& d, const ImageLayout& L, double angle, int j, double z, double from) {
+  cairo_new_sub_path(cr);
+  for (const OutlinePoint& q : lifter_outline(d, angle, j, from))
+    cairo_line_to(cr, L.px(Vec3{q.x, q.y, z}), L.py(Vec3{q.x, q.y, z}));
+  cairo_close_path(cr);
+}
+// A point's depth towards the viewer against the axis, m.
+double depth_of(const Drum& d, const Camera& cam, double x, double y) {
+  return cam.out.x * (x - d.centre_x) + cam.out.y * (y - d.centre_y);
+}
+}  // namespace
+
 void draw_drum_front(cairo_t* cr, const Model& model, const ImageLayout& L, double angle) {
   if (!model.drum) return;
   const Drum& d = *model.drum;
   const Vec3 c{d.centre_x, d.centre_y, d.z_min};
   const double w = wall_width(L), r = d.radius * L.scale;
   const double x0 = L.px(c), y0 = L.py(c);
+  const bool shaped = d.facets > 0 || d.lifters.count > 0;
+  if (d.lifters.count > 0) {  // the bars, filled, inside the wall only (their roots run on behind it)
+    cairo_save(cr);
+    cairo_new_path(cr);
+    wall_path(cr, d, L, angle, d.z_min);
+    cairo_clip(cr);
+    set_colour(cr, wall_colour);
+    cairo_new_path(cr);
+    for (int j = 0; j < d.lifters.count; ++j) lifter_path(cr, d, L, angle, j, d.z_min, -lifter_outline_root(d));
+    cairo_fill(cr);
+    cairo_restore(cr);
+  }
   set_colour(cr, wall_colour);
   cairo_set_line_width(cr, w);
   cairo_new_path(cr);
-  circle_path(cr, x0, y0, r);
+  if (shaped)
+    wall_path(cr, d, L, angle, d.z_min);
+  else
+    circle_path(cr, x0, y0, r);
   cairo_stroke(cr);
   // Marker (thesis B.1): a triangle outside the wall pointing at the drum's angle.
   const Vec3 m = rim_point(d, angle, d.z_min);
@@ -113,9 +151,66 @@ void draw_drum_front(cairo_t* cr, const Model& model, const ImageLayout& L, doub
   cairo_fill(cr);
 }
 
+// A prism or a lifter drum seen obliquely: the wall's polygon at both ends
+// (far edges solid before the particles, near ones dashed after), the prism's
+// corner edges along the axis, and each lifter's bar at both ends with its
+// tip edges along the axis (with the far or near half, by its foot's depth).
+namespace {
+void draw_shaped_outline(cairo_t* cr, const Drum& d, const ImageLayout& L, double angle, bool far) {
+  const Camera& cam = L.camera;
+  const double z0 = d.z_min, z1 = d.z_min + d.length, w = wall_width(L);
+  const std::vector<OutlinePoint> wall = drum_wall_outline(d, angle);
+  const size_t n = wall.size();
+  auto line = [&](OutlinePoint a, double za, OutlinePoint b, double zb) {
+    cairo_move_to(cr, L.px(Vec3{a.x, a.y, za}), L.py(Vec3{a.x, a.y, za}));
+    cairo_line_to(cr, L.px(Vec3{b.x, b.y, zb}), L.py(Vec3{b.x, b.y, zb}));
+  };
+  cairo_new_path(cr);
+  for (size_t k = 0; k < n; ++k) {
+    const OutlinePoint a = wall[k], b = wall[(k + 1) % n];
+    const bool behind = depth_of(d, cam, 0.5 * (a.x + b.x), 0.5 * (a.y + b.y)) < 0.0;
+    if (behind != far) continue;
+    for (double z : {z0, z1}) line(a, z, b, z);
+    if (d.facets > 0) line(a, z0, a, z1);  // the prism's corner edge
+  }
+  for (int j = 0; j < d.lifters.count; ++j) {
+    const auto bar = lifter_outline(d, angle, j);
+    const bool behind = depth_of(d, cam, 0.5 * (bar[0].x + bar[3].x), 0.5 * (bar[0].y + bar[3].y)) < 0.0;
+    if (behind != far) continue;
+    for (double z : {z0, z1})
+      for (int e = 0; e < 3; ++e) line(bar[e], z, bar[e + 1], z);  // foot side open: it sits on the wall
+    line(bar[1], z0, bar[1], z1);
+    line(bar[2], z0, bar[2], z1);
+  }
+  if (far) {
+    set_colour(cr, wall_colour);
+    cairo_set_line_width(cr, w);
+  } else {
+    set_colour(cr, drum_back_colour);
+    cairo_set_line_width(cr, 0.5 * w);
+    const double dash[] = {3.0 * w, 2.0 * w};
+    cairo_set_dash(cr, dash, 2, 0.0);
+  }
+  cairo_stroke(cr);
+  cairo_set_dash(cr, nullptr, 0, 0.0);
+  if ((depth_of(d, cam, d.centre_x + std::cos(angle), d.centre_y + std::sin(angle)) < 0.0) == far) {
+    set_colour(cr, marker_colour);  // the marker line at the drum's angle (facet 0's middle)
+    cairo_set_line_width(cr, w);
+    const Vec3 a = rim_point(d, angle, z0), b = rim_point(d, angle, z1);
+    cairo_move_to(cr, L.px(a), L.py(a));
+    cairo_line_to(cr, L.px(b), L.py(b));
+    cairo_stroke(cr);
+  }
+}
+}  // namespace
+
 void draw_drum_outline(cairo_t* cr, const Model& model, const ImageLayout& L, double angle, bool far) {
   if (!model.drum) return;
   const Drum& d = *model.drum;
+  if (d.facets > 0 || d.lifters.count > 0) {
+    draw_shaped_outline(cr, d, L, angle, far);
+    return;
+  }
   const Camera& cam = L.camera;
   const double z0 = d.z_min, z1 = d.z_min + d.length;
   // A rim point's depth against the axis is R (out.x cos phi + out.y sin phi):

@@ -395,5 +395,115 @@ TEST(DrumImage, TheDrumIsACutAwayOutlineInAnObliqueView) {
   EXPECT_EQ(img.at(L.px(axis), L.py(axis)), render::background);
 }
 
+// Shaped drums (boundary/drum_shape.hpp) are drawn as they are, turned by
+// the picture's drum angle: a prism as its polygon (its facets' middles on
+// the wall, its corners beyond the circle of radius R, the circle's points
+// along a corner inside it), lifters as filled bars (height, width, lean).
+TEST(DrumImage, APrismIsItsPolygonAndLiftersAreTheirBars) {
+  const fs::path dir = scratch_dir();
+  const double angle = 0.3;
+  auto near_colour = [](const Png& img, double x, double y, Rgb c) {  // in the 3 x 3 about a point
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx)
+        if (img.at(x + dx, y + dy) == c) return true;
+    return false;
+  };
+  {
+    Scene s = tiny_scene();
+    s.model.drum->facets = 6;
+    s.state.drum_angle = angle;
+    const RenderOptions o = options(RenderStyle::cvel, 800);
+    render_png(dir / "prism.png", s.model, picture_of(s.model, s.state), o);
+    const Png img(dir / "prism.png");
+    const ImageLayout L = image_layout(s.model, s.state.particles, 800);
+    const double pitch = std::numbers::pi / 3.0, corner = R / std::cos(0.5 * pitch);
+    auto at = [&](double rho, double phi) { return Vec3{cx + rho * std::cos(phi), cy + rho * std::sin(phi), 0.0}; };
+    // Facet 1's middle (normal at angle + pi/3, distance R) and a point a
+    // quarter along it: on the edge.
+    for (const Vec3 q : {at(R, angle + pitch), at(R / std::cos(0.25 * pitch), angle + 0.75 * pitch)})
+      EXPECT_TRUE(near_colour(img, L.px(q), L.py(q), render::wall_colour)) << q.x << " " << q.y;
+    // The corner between facets 0 and 1 is on the outline; the circle's
+    // point towards it, R from the axis, is inside the drum: background.
+    const Vec3 c1 = at(corner, angle + 0.5 * pitch), inside = at(R, angle + 0.5 * pitch);
+    EXPECT_TRUE(near_colour(img, L.px(c1), L.py(c1), render::wall_colour));
+    EXPECT_EQ(img.at(L.px(inside), L.py(inside)), render::background);
+    // The layout takes the corners in: the lowest corner is inside the image.
+    EXPECT_GT(L.py(at(corner, -std::numbers::pi / 2)), L.title_height);
+  }
+  {
+    Scene s = tiny_scene();
+    Lifters& lifters = s.model.drum->lifters;
+    lifters.count = 3;
+    lifters.height = 0.015;
+    lifters.width = 0.006;
+    lifters.angle = 0.2;
+    s.state.drum_angle = angle;
+    const RenderOptions o = options(RenderStyle::cvel, 800);
+    render_png(dir / "lifters.png", s.model, picture_of(s.model, s.state), o);
+    const Png img(dir / "lifters.png");
+    const ImageLayout L = image_layout(s.model, s.state.particles, 800);
+    // Lifter 0: foot on the wall at the drum angle, along u (inwards, leaning
+    // by 0.2 rad), v across it.
+    const Vec3 foot{cx + R * std::cos(angle), cy + R * std::sin(angle), 0.0};
+    const Vec3 u{-std::cos(angle - 0.2), -std::sin(angle - 0.2), 0.0}, v{-u.y, u.x, 0.0};
+    auto bar = [&](double s_, double t) { return foot + s_ * u + t * v; };
+    // Inside the bar (its middle, near its tip, near one side): filled.
+    for (const Vec3 q : {bar(0.0075, 0.0), bar(0.0135, 0.0), bar(0.005, 0.0022)})
+      EXPECT_EQ(img.at(L.px(q), L.py(q)), render::wall_colour) << q.x << " " << q.y;
+    // Beside the bar, by its middle and by its foot, where no particle is
+    // (particle D lies beyond its tip): background.
+    for (const Vec3 q : {bar(0.0075, 0.012), bar(0.0075, -0.012), bar(0.003, 0.006)})
+      EXPECT_EQ(img.at(L.px(q), L.py(q)), render::background) << q.x << " " << q.y;
+    // Turning with the drum: half a pitch on, lifter 0's middle is background.
+    s.state.drum_angle = angle + std::numbers::pi / 3.0;
+    render_png(dir / "turned.png", s.model, picture_of(s.model, s.state), o);
+    const Png turned(dir / "turned.png");
+    EXPECT_EQ(turned.at(L.px(bar(0.0075, 0.0)), L.py(bar(0.0075, 0.0))), render::background);
+  }
+}
+
+// A 3D prism seen obliquely: the polygon at both ends; the far facet's
+// middle on the far end is drawn solid, the axis between the ends is clear.
+TEST(DrumImage, APrismIsAPolygonalCutAwayInAnObliqueView) {
+  Scene s = slice({{{cx, cy - 0.03, 0.02}, r}}, {0.0});
+  s.model.drum->facets = 5;
+  s.state.drum_angle = 0.4;
+  RenderOptions o = options(RenderStyle::cvel);
+  o.view = parse_view("oblique");
+  const fs::path png = scratch_dir() / "prism.png";
+  render_png(png, s.model, picture_of(s.model, s.state), o);
+  const Png img(png);
+  const ImageLayout L = image_layout(s.model, s.state.particles, 400, camera_of(o.view));
+  const Camera& cam = L.camera;
+  int far = 0;  // the facet facing the viewer from farthest away
+  for (int k = 1; k < 5; ++k) {
+    const double a = 0.4 + k * 2 * std::numbers::pi / 5, b = 0.4 + far * 2 * std::numbers::pi / 5;
+    if (cam.out.x * std::cos(a) + cam.out.y * std::sin(a) < cam.out.x * std::cos(b) + cam.out.y * std::sin(b)) far = k;
+  }
+  const double a = 0.4 + far * 2 * std::numbers::pi / 5;
+  const Vec3 middle{cx + R * std::cos(a), cy + R * std::sin(a), 0.0};
+  bool drawn = false;
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) drawn |= img.at(L.px(middle) + dx, L.py(middle) + dy) == render::wall_colour;
+  EXPECT_TRUE(drawn);
+  const Vec3 axis{cx, cy + 0.02, 0.02};
+  EXPECT_EQ(img.at(L.px(axis), L.py(axis)), render::background);
+}
+
+// The beads of a rough wall layer (a frame's wall_layer field) are drawn in
+// their own colour, whatever the style colours the bed by.
+TEST(DrumImage, WallLayerBeadsInTheirOwnColour) {
+  const Scene s = tiny_scene();
+  Picture pic = picture_of(s.model, s.state);
+  pic.fields.push_back({"wall_layer", "1", 1, {1.0, 0.0, 0.0, 0.0}});  // A, on the wall
+  const fs::path png = scratch_dir() / "layer.png";
+  render_png(png, s.model, pic, options(RenderStyle::cvel, 400));
+  const Png img(png);
+  const ImageLayout L = image_layout(s.model, s.state.particles, 400);
+  const Particles& p = s.state.particles;
+  EXPECT_EQ(img.at(L.px(p.position(0)), L.py(p.position(0))), render::wall_layer_colour);
+  EXPECT_EQ(img.at(L.px(p.position(1)), L.py(p.position(1))), five[1]);  // B: 0.5 omega R, band 1
+}
+
 }  // namespace
 }  // namespace drumdem
