@@ -43,7 +43,9 @@ void write_run_identity(const std::filesystem::path& dir, const RunTag& tag, con
 // What a reader of a run directory reads: only its frames (analyze, render,
 // which read nothing else of another checkpoint format), or its checkpoint
 // too (resume).
-enum class RunUse { frames, resume };
+// pictures: render, which checks the formats of the frames and the
+// checkpoint itself and draws what it can read of them.
+enum class RunUse { frames, resume, pictures };
 // Read and check dir/run.toml: a one-line Error if the directory holds no
 // drumdem run, or one of another directory or frames version, or (to
 // resume) of another checkpoint version.

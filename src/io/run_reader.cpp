@@ -196,6 +196,25 @@ std::vector<FrameIndexRow> read_frame_index(const fs::path& file) {
   return rows;
 }
 
+int64_t frames_format_version(const fs::path& file) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  std::error_code ec;
+  if (!fs::exists(file, ec) || H5Fis_hdf5(file.c_str()) <= 0) return -1;
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) return -1;
+  int64_t version = -1;
+  if (H5Aexists(f, "format") > 0) {
+    version = 0;
+    if (H5Aexists(f, "version") > 0) {
+      const hid_t a = H5Aopen(f, "version", H5P_DEFAULT);
+      if (a < 0 || H5Aread(a, H5T_NATIVE_INT64, &version) < 0) version = -1;
+      if (a >= 0) H5Aclose(a);
+    }
+  }
+  H5Fclose(f);
+  return version;
+}
+
 FrameFile::FrameFile(const fs::path& file) : path_(file) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // our messages, not HDF5's error stack
   const In in(path_, "");

@@ -107,6 +107,10 @@ class FrameFile {
   FrameModel model_;
 };
 
+// The format version trajectory.h5 declares (0 if none), or -1 if the file
+// is not an HDF5 file of drumdem frames (FrameFile then says why).
+int64_t frames_format_version(const std::filesystem::path& file);
+
 // A CSV table of numbers with a header (monitors.csv and the like).
 struct CsvTable {
   std::filesystem::path file;

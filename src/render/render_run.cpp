@@ -15,6 +15,8 @@
 #include "boundary/drum.hpp"
 #include "core/error.hpp"
 #include "io/checkpoint.hpp"
+#include "io/hdf5_frames.hpp"
+#include "io/run_reader.hpp"
 #include "render/movie.hpp"
 #include "render/particle_datasets.hpp"
 #include "render/shapes.hpp"
@@ -70,7 +72,7 @@ struct Run {
 
 Run load_run(const fs::path& dir) {
   Run run;
-  run.scenario = load_run_scenario(dir.string());
+  run.scenario = load_run_scenario(dir.string(), nullptr, RunUse::pictures);  // the formats: render_run
   // Colours against the last turning stage's drum speed (a settling stage turns at 0).
   const auto& stages = run.scenario.stages;
   for (auto k = stages.rbegin(); k != stages.rend() && run.reference_speed == 0.0; ++k)
@@ -127,19 +129,52 @@ RenderRunResult render_run(const fs::path& dir, const RenderRunOptions& o) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // failures are our one-line errors, not HDF5's stack
   const Run run = load_run(dir);
   const fs::path h5 = dir / "trajectory.h5";
+  // Frames of another format (an older drumdem's run) are not read: --frames
+  // last then draws the final checkpoint if this drumdem reads it.
   std::optional<FrameFile> file;
-  try {
-    if (fs::exists(h5)) file.emplace(h5);
-  } catch (const Error& e) {
-    throw Error(fmt::format("{} (HDF5 locks the file while a run writes it: is the run still going?)", e.what()));
+  std::string old_frames;  // why trajectory.h5 is not read, or ""
+  const int64_t version = frames_format_version(h5);
+  if (version >= 0 && version != hdf5_frames_version) {
+    old_frames =
+        fmt::format("{} is frames format {}, this drumdem reads format {}", h5.string(), version, hdf5_frames_version);
+  } else {
+    try {
+      if (fs::exists(h5)) file.emplace(h5);
+    } catch (const Error& e) {
+      throw Error(fmt::format("{} (HDF5 locks the file while a run writes it: is the run still going?)", e.what()));
+    }
   }
+  const std::string what_to_do = fmt::format(
+      "run the scenario again with this drumdem (drumdem run {} --out NEW_DIR) or render with the drumdem that made "
+      "the run",
+      (dir / "scenario.toml").string());
   const FrameFile* frames_file = file ? &*file : nullptr;
   const int64_t frames = file ? file->count() : 0;
   fs::path chk = dir / "final.chk";
   if (!fs::exists(chk)) chk = dir / "checkpoint.bin";
-  const bool have_chk = fs::exists(chk);
+  bool have_chk = fs::exists(chk);
   State state;  // read only for --frames last
-  if (have_chk && o.frames.kind == FrameSelection::Kind::last) read_checkpoint(chk, state);
+  if (have_chk && o.frames.kind == FrameSelection::Kind::last) {
+    try {
+      read_checkpoint(chk, state);
+    } catch (const Error& e) {
+      if (old_frames.empty() && frames == 0) throw;
+      if (!old_frames.empty())  // neither is this drumdem's: say what to do
+        throw Error(fmt::format("{}: nothing this drumdem can draw: {}; {}; {}", dir.string(), old_frames, e.what(),
+                                what_to_do));
+      result.notes.push_back(fmt::format("{}; drew the last frame instead", e.what()));
+      have_chk = false;
+    }
+  }
+  if (!old_frames.empty()) {
+    if (o.frames.kind != FrameSelection::Kind::last)
+      throw Error(fmt::format("{}: {}: --frames last draws the final checkpoint; to draw the frames, {}", dir.string(),
+                              old_frames, what_to_do));
+    if (!have_chk)
+      throw Error(fmt::format("{}: nothing this drumdem can draw: {}, and there is no final.chk or checkpoint.bin; {}",
+                              dir.string(), old_frames, what_to_do));
+    result.notes.push_back(fmt::format("{}: drew the final state from {}", old_frames, chk.filename().string()));
+  }
   const bool contacts =
       std::any_of(o.styles.begin(), o.styles.end(), [](RenderStyle s) { return s == RenderStyle::cnd; });
 

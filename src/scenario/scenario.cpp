@@ -490,10 +490,10 @@ std::string read_scenario_text(const std::string& file) {
 
 Scenario load_scenario(const std::string& file) { return parse_scenario(read_scenario_text(file), file); }
 
-Scenario load_run_scenario(const std::string& run_directory, State* saved) {
+Scenario load_run_scenario(const std::string& run_directory, State* saved, RunUse use) {
   const std::filesystem::path dir = run_directory;
   // Resuming (saved) needs the checkpoint's format; reading frames only theirs.
-  const RunIdentity id = read_run_identity(dir, saved ? RunUse::resume : RunUse::frames);
+  const RunIdentity id = read_run_identity(dir, saved ? RunUse::resume : use);
   return parse_scenario(read_scenario_text((dir / "scenario.toml").string()), id.source, saved);
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "io/run_directory.hpp"
 #include "model/model.hpp"
 #include "state/state.hpp"
 
@@ -64,8 +65,9 @@ Scenario load_scenario(const std::string& file);
 Scenario parse_scenario(const std::string& text, const std::string& file, State* saved = nullptr);
 // The scenario a run directory saved (its scenario.toml, read as the source
 // file named in run.toml, so relative paths resolve as in the first run);
-// `saved` as for parse_scenario.
-Scenario load_run_scenario(const std::string& run_directory, State* saved = nullptr);
+// `saved` as for parse_scenario; `use` what the caller reads of the run
+// (io/run_directory.hpp: the formats run.toml must name).
+Scenario load_run_scenario(const std::string& run_directory, State* saved = nullptr, RunUse use = RunUse::frames);
 
 // The most particles a [fill] may place (default 2^30: ids are 32-bit). The
 // fuzz targets lower it so that one input stays short; a larger fill is then

@@ -272,5 +272,54 @@ TEST(RenderRun, AContinuousScaleSpansEveryChosenFrame) {
   }
 }
 
+// A run of another frames format (an older drumdem's): --frames last draws
+// the final checkpoint, with a note saying so; frame selections, or no
+// checkpoint either, are one-line errors that say what to do.
+TEST(RenderRun, FramesOfAnotherFormatFallBackToTheCheckpoint) {
+  const fs::path run = tiny_run(scratch_dir());
+  {  // as an older drumdem wrote it: frames format 1, in trajectory.h5 and run.toml
+    const hid_t f = H5Fopen((run / "trajectory.h5").c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    const hid_t a = H5Aopen(f, "version", H5P_DEFAULT);
+    const int64_t old = 1;
+    ASSERT_GE(H5Awrite(a, H5T_NATIVE_INT64, &old), 0);
+    H5Aclose(a);
+    H5Fclose(f);
+    std::string toml = file_bytes(run / "run.toml");
+    const std::string key = fmt::format("frames_version = {}", hdf5_frames_version);
+    ASSERT_NE(toml.find(key), std::string::npos);
+    toml.replace(toml.find(key), key.size(), "frames_version = 1");
+    std::ofstream(run / "run.toml") << toml;
+  }
+  EXPECT_EQ(frames_format_version(run / "trajectory.h5"), 1);
+  RenderRunOptions o;
+  o.picture.size = 100;
+  const RenderRunResult r = render_run(run, o);
+  ASSERT_EQ(r.written.size(), 1u);
+  EXPECT_TRUE(fs::exists(r.written[0]));
+  ASSERT_EQ(r.notes.size(), 1u);
+  EXPECT_NE(r.notes[0].find("is frames format 1, this drumdem reads format"), std::string::npos) << r.notes[0];
+  EXPECT_NE(r.notes[0].find("drew the final state from"), std::string::npos) << r.notes[0];
+  auto message = [&](const RenderRunOptions& opt) {
+    try {
+      render_run(run, opt);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  o.frames = parse_frame_selection("all");
+  std::string m = message(o);
+  EXPECT_NE(m.find("--frames last draws the final checkpoint"), std::string::npos) << m;
+  EXPECT_NE(m.find("run the scenario again with this drumdem"), std::string::npos) << m;
+  EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+  for (const char* chk : {"final.chk", "checkpoint.bin"}) fs::remove(run / chk);
+  o.frames = parse_frame_selection("last");
+  m = message(o);
+  EXPECT_NE(m.find("nothing this drumdem can draw"), std::string::npos) << m;
+  EXPECT_NE(m.find("run the scenario again with this drumdem"), std::string::npos) << m;
+  EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+}
+
 }  // namespace
 }  // namespace drumdem
