@@ -113,7 +113,8 @@ void write_frame(Outputs& o, const Scenario& sc, const Model& model, State& s, c
     write_contacts_vtp(dir / cf, s, contacts);
     o.particles_pvd->add(s.time, dir / pf);
     o.contacts_pvd->add(s.time, dir / cf);
-    if (model.drum) {  // the drum's shape at this frame's angle, for ParaView
+    // A shaped drum at this frame's angle, for ParaView (a cylinder's run keeps its files as they were).
+    if (model.drum && (model.drum->facets > 0 || model.drum->lifters.count > 0)) {
       const fs::path df = dir / drum_frame_file(k);
       write_drum_vtp(df, model, s);
       o.drum_pvd->add(s.time, df);
