@@ -141,10 +141,12 @@ DrumLoad wall_bead_load(const Drum& d, const Particles& p, const PairList& L, in
 double move_wall_layer(const Model& model, State& s) {
   Particles& p = s.particles;
   const PairList& L = s.pairs;
-  place_wall_layer(model, s.drum_angle, s.time, p);
+  const Drum& d = *model.drum;
+  const double c = std::cos(s.drum_angle), sn = std::sin(s.drum_angle), omega = drum_speed_at(model, d, s.time);
   double move2 = 0.0;
   for (size_t i = 0; i < p.size(); ++i)
-    if (p.fixed(i)) {
+    if (p.fixed(i)) {  // placed and measured in one pass
+      place_wall_bead(d, p, i, c, sn, omega);
       const double mx = p.x[i] - L.x0[i], my = p.y[i] - L.y0[i], mz = p.z[i] - L.z0[i];
       move2 = std::max(move2, mx * mx + my * my + mz * mz);
     }
