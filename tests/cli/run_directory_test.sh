@@ -97,7 +97,10 @@ echo "ok   a second process is refused"
 "$drumdem" run from-bed.toml --out moved --threads 1 --quiet &
 pid=$!
 pids+=("$pid")
-until [[ -f moved/checkpoint.bin ]] && (( $(stat -c %s moved/frames.csv) > 200 )); do
+# Five frames (0 to 0.01 s) mean the checkpoint of 0.005 s, which follows
+# frames, is written: the resume then has frames to lose with trajectory.h5
+# (the start checkpoint alone, under load, has none and warns of nothing).
+until [[ -f moved/frames.csv ]] && (( $(wc -l < moved/frames.csv) >= 6 )); do
   kill -0 "$pid" 2>/dev/null || fail "the run ended before it could be killed"
   sleep 0.02
 done
