@@ -1,5 +1,7 @@
 #include "cli/info_command.hpp"
 
+#include "cli/wait_policy.hpp"
+
 #include <omp.h>
 
 #include <algorithm>
@@ -63,9 +65,12 @@ int info_command(const std::string& file, bool json, int threads, bool settle) {
     const auto str = [](const std::string& v) {
       std::string out = "\"";
       for (const unsigned char c : v) {
-        if (c == '"' || c == '\\') out += fmt::format("\\{}", char(c));
-        else if (c < 0x20) out += fmt::format("\\u{:04x}", c);
-        else out += char(c);
+        if (c == '"' || c == '\\')
+          out += fmt::format("\\{}", char(c));
+        else if (c < 0x20)
+          out += fmt::format("\\u{:04x}", c);
+        else
+          out += char(c);
       }
       return out + "\"";
     };
@@ -87,8 +92,10 @@ int info_command(const std::string& file, bool json, int threads, bool settle) {
   if (m.drum) {
     fmt::print("drum            radius {:.4g} m{}, top speed {:.4g} rad/s\n", radius,
                m.dimension == 3 ? fmt::format(", length {:.4g} m", m.drum->length) : "", speed);
-    fmt::print("speed           Froude number R w^2/g = {:.4g} (eq 2.2); {:.3g} of critical speed {:.4g} rad/s "
-               "(eq 2.1)\n", froude, omega_c > 0 ? speed / omega_c : 0.0, omega_c);
+    fmt::print(
+        "speed           Froude number R w^2/g = {:.4g} (eq 2.2); {:.3g} of critical speed {:.4g} rad/s "
+        "(eq 2.1)\n",
+        froude, omega_c > 0 ? speed / omega_c : 0.0, omega_c);
   }
   fmt::print("time step       {:.4g} s = {:.3g} x critical {:.4g} s (Rayleigh, A.48)\n", m.time_step,
              m.time_step / sc.critical_time_step, sc.critical_time_step);
@@ -102,6 +109,7 @@ int info_command(const std::string& file, bool json, int threads, bool settle) {
       loose ? "at least " : "", expected, expected / 3600.0, omp_get_max_threads(), sc.total_steps(), n, rate);
   fmt::print("                measured over {} steps on {}, {:.2f} contacts/particle\n", trial_steps, probe.basis,
              trial_contacts);
+  fmt::print("threads wait    {}\n", omp_wait_description());
   if (!trial_failed.empty()) fmt::print("WARNING         the quick trial run failed: {}\n", trial_failed);
   return 0;
 }
