@@ -287,6 +287,257 @@ void carry_histories(const Model& model, State& s) {
   }
 }
 
+// What every step of one advance() call reads: the model's constants and the
+// state's arrays, fixed for the call.
+struct StepScene {
+  const Model& model;
+  State& s;
+  Particles& p;
+  PairList& L;
+  int64_t n;
+  double dt;  // s
+  PeriodicImage image;
+  Vec3 gravity;  // m/s^2
+  bool planar;   // 2D: z, omega_x and omega_y held at zero
+  size_t n_walls;
+  const Drum* drum;  // null without a drum
+  int64_t drum_slot_count;
+  bool rolling;        // some pair resists rolling: without, the sums have no rolling code
+  bool layer;          // the drum has a wall layer of fixed beads (boundary/wall_layer.hpp)
+  double stale_limit;  // (skin/2)^2: a larger squared move since the build makes the list stale, m^2
+};
+
+// The scene of an advance() call, with the state's derived arrays made to fit
+// it first: the wall beads placed for this stage's drum, the list's index
+// (a list restored without it) and the wall, drum and slot flags (a restored
+// or resized state).
+StepScene step_scene(const Model& model, State& s) {
+  Particles& p = s.particles;
+  PairList& L = s.pairs;
+  const Drum* drum = model.drum ? &*model.drum : nullptr;
+  const StepScene k{
+      model,
+      s,
+      p,
+      L,
+      static_cast<int64_t>(p.size()),
+      model.time_step,
+      PeriodicImage(model.domain.periodic, {model.domain.length().x, model.domain.length().y, model.domain.length().z}),
+      model.gravity,
+      model.dimension == 2,
+      model.walls.size(),
+      drum,
+      drum ? drum_slots(*drum) : 0,
+      has_rolling(model),
+      drum && drum->wall_layer.size() > 0,
+      0.25 * model.skin * model.skin};
+  if (k.layer) place_wall_layer(model, s.drum_angle, s.time, p);  // the beads as this stage's drum moves them
+  if (L.start.size() != p.size() + 1) {
+    s.pair_list_stale = true;  // never built for these particles
+  } else if (L.active.size() != L.partner.size() || L.output.size() != L.partner.size() ||
+             L.reverse_start.size() != p.size() + 1) {
+    refresh_pair_index(L, p.size());  // a list restored without its derived arrays
+  }
+  if (s.wall_active.size() != s.wall_history.size() || s.drum_active.size() != s.drum_history.size())
+    derive_wall_active(s);
+  if (drum && s.drum_slot.size() != p.size()) assign_drum_slots(model, s);
+  return k;
+}
+
+// This step's coefficients, from the state's time at its start.
+struct StepCoefficients {
+  double stage_time;  // s since the stage began
+  double keep;        // A.34 with semi-implicit global damping: v' = keep v + dt_eff a
+  double dt_eff;      // s
+  double drum_speed;  // rad/s (0 without a drum)
+};
+
+StepCoefficients step_coefficients(const StepScene& k) {
+  const Model& model = k.model;
+  const double dt = k.dt;
+  StepCoefficients c;
+  c.stage_time = k.s.time - model.stage_start;
+  // The global damping is on only in its window of stage time.
+  const double damping = (c.stage_time >= model.global_damping_start && c.stage_time < model.global_damping_end)
+                             ? model.global_damping
+                             : 0.0;
+  c.keep = (1.0 / dt - 0.5 * damping) / (1.0 / dt + 0.5 * damping);
+  c.dt_eff = 1.0 / (1.0 / dt + 0.5 * damping);
+  c.drum_speed = k.drum ? drum_speed_at(model, *k.drum, k.s.time) : 0.0;
+  return c;
+}
+
+// Rebuild: once a particle has moved more than skin/2 since the last build,
+// the Verlet list is built again (neighbor/verlet.cpp: carrying the open
+// contacts' histories) and the particles it finds near the drum get their
+// drum-history slots (sim/drum_slots.hpp). Between builds the list holds
+// every pair that can touch, and only particles with a slot can reach the drum.
+void rebuild_if_stale(const Model& model, State& s) {
+  if (!s.pair_list_stale) return;
+  build_pair_list(model, s.particles, s.pairs);
+  if (model.drum) assign_drum_slots(model, s);
+}
+
+// Pair forces: the thread's particles block by block, each slot's force into
+// the slot and each particle's sum over its own slots into its accumulators
+// (pair_contacts above). No slot is written by two threads: no atomics.
+void pair_forces(const StepScene& k, ParticleRange range, int64_t& deep) {
+  for (int64_t lo = range.first; lo < range.last; lo += kBlock) {
+    const int64_t hi = std::min(range.last, lo + kBlock);
+    if (k.rolling)
+      pair_contacts<true>(k.model, k.image, k.dt, k.p, k.L, lo, hi, k.layer, deep);
+    else
+      pair_contacts<false>(k.model, k.image, k.dt, k.p, k.L, lo, hi, k.layer, deep);
+  }
+}
+
+// Gather, particles [lo, hi): the slots where i is the partner (through the
+// reverse index) added in slot order to i's own sum, so the total does not
+// depend on which thread wrote which slot (bit-identical for any thread
+// count); the moments -n x T scaled by r_i, and the rolling torques: + its
+// own slots', - those where it is the partner (contact/rolling_law.hpp).
+void gather(const StepScene& k, int64_t lo, int64_t hi) {
+  Particles& p = k.p;
+  const PairList& L = k.L;
+  for (int64_t i = lo; i < hi; ++i) {
+    Vec3 f = p.force(i), m = p.torque(i);
+    for (int64_t q = L.reverse_start[i]; q < L.reverse_start[i + 1]; ++q) {
+      const int64_t sl = L.reverse_slot[q];
+      if (!L.active[sl]) continue;
+      const PairOutput& o = L.output[sl];
+      f -= o.force;
+      m += o.moment;
+    }
+    m = p.radius[i] * m;
+    if (k.rolling) {
+      Vec3 mr;
+      for (int64_t sl = L.start[i]; sl < L.start[i + 1]; ++sl) mr += L.output[sl].rolling;
+      for (int64_t q = L.reverse_start[i]; q < L.reverse_start[i + 1]; ++q) {
+        const int64_t sl = L.reverse_slot[q];
+        if (L.active[sl]) mr -= L.output[sl].rolling;
+      }
+      m += mr;
+    }
+    p.fx[i] = f.x;
+    p.fy[i] = f.y;
+    p.fz[i] = f.z;
+    p.tx[i] = m.x;
+    p.ty[i] = m.y;
+    p.tz[i] = m.z;
+  }
+}
+
+// Boundaries, the wall layer's part (all threads, after the pair forces):
+// each wall bead's load on the drum from its pair contacts, read before any
+// particle moves (the for's barrier keeps the moves after it).
+void wall_layer_loads(const StepScene& k) {
+#pragma omp for schedule(static)
+  for (int64_t i = 0; i < k.n; ++i)
+    if (k.p.fixed(i)) k.s.drum_load[i] = wall_bead_load(*k.drum, k.p, k.L, i);
+}
+
+// Boundaries, particles [lo, hi): plane walls and the drum (wall, caps,
+// facets, lifters: boundary/drum.hpp) through the pair kernels, added to
+// the gathered force and torque; a particle without a drum slot is not near
+// the drum. `deep` gets a particle whose centre went behind a plane wall.
+void boundaries(const StepScene& k, const StepCoefficients& c, int64_t lo, int64_t hi, int64_t& deep) {
+  if (k.n_walls == 0 && !k.drum) return;
+  const Model& model = k.model;
+  State& s = k.s;
+  Particles& p = k.p;
+  const int64_t n = k.n;
+  for (int64_t i = lo; i < hi; ++i) {
+    if (k.layer && p.fixed(i)) continue;  // part of the drum: its load is set by wall_layer_loads
+    Vec3 f, m;
+    for (size_t w = 0; w < k.n_walls; ++w)
+      if (!wall_contact(model, model.walls[w], p, i, s.time, s.wall_history[w * n + i], s.wall_active[w * n + i], f, m))
+        deep = std::min(deep, i);
+    if (k.drum && s.drum_slot[i] >= 0) {  // near the drum (sim/drum_slots.hpp)
+      const size_t h = k.drum_slot_count * static_cast<size_t>(s.drum_slot[i]);
+      drum_contacts(model, *k.drum, c.drum_speed, s.drum_angle, p, i, k.dt, &s.drum_history[h], &s.drum_active[h], f, m,
+                    s.drum_load[i]);
+    }
+    p.fx[i] += f.x;
+    p.fy[i] += f.y;
+    p.fz[i] += f.z;
+    p.tx[i] += m.x;
+    p.ty[i] += m.y;
+    p.tz[i] += m.z;
+  }
+}
+
+// Integrate, particles [lo, hi): the semi-implicit update (A.34, A.36-A.38)
+// v' = keep v + dt_eff (F/m + g), omega' = keep omega + dt_eff T/I, then
+// x' = x + v' dt; in 2D z, omega_x and omega_y stay zero. A wall bead is
+// moved with the drum after the step (advance_clock). `max_move2` gets the
+// largest squared move since the list was built (the staleness test);
+// `bad` a particle whose update is not finite, jumps more than its radius
+// in one step or leaves the drum (reported by check_step).
+void integrate(const StepScene& k, const StepCoefficients& c, int64_t lo, int64_t hi, int64_t& bad, double& max_move2) {
+  Particles& p = k.p;
+  const PairList& L = k.L;
+  const Vec3 g = k.gravity;
+  const double dt = k.dt, keep = c.keep, dt_eff = c.dt_eff;
+  for (int64_t i = lo; i < hi; ++i) {
+    const double im = p.inv_mass[i], ii = p.inv_inertia[i];
+    if (k.layer && im == 0.0) continue;  // a wall bead: moved with the drum after the step
+    double vx = keep * p.vx[i] + dt_eff * (p.fx[i] * im + g.x);
+    double vy = keep * p.vy[i] + dt_eff * (p.fy[i] * im + g.y);
+    double vz = keep * p.vz[i] + dt_eff * (p.fz[i] * im + g.z);
+    double wx = keep * p.wx[i] + dt_eff * p.tx[i] * ii;
+    double wy = keep * p.wy[i] + dt_eff * p.ty[i] * ii;
+    double wz = keep * p.wz[i] + dt_eff * p.tz[i] * ii;
+    if (k.planar) {
+      vz = 0.0;
+      wx = 0.0;
+      wy = 0.0;
+    }
+    p.vx[i] = vx;
+    p.vy[i] = vy;
+    p.vz[i] = vz;
+    p.wx[i] = wx;
+    p.wy[i] = wy;
+    p.wz[i] = wz;
+    p.x[i] += vx * dt;
+    p.y[i] += vy * dt;
+    p.z[i] += vz * dt;
+    const double step2 = (vx * vx + vy * vy + vz * vz) * dt * dt;
+    const double mx = p.x[i] - L.x0[i], my = p.y[i] - L.y0[i], mz = p.z[i] - L.z0[i];
+    const double move2 = mx * mx + my * my + mz * mz;
+    if (!(move2 < 1e300) || !std::isfinite(wx + wy + wz) || step2 > p.radius[i] * p.radius[i] ||
+        (k.drum && outside_drum(*k.drum, p.x[i], p.y[i], p.z[i])))
+      bad = std::min(bad, i);
+    max_move2 = std::max(max_move2, move2);
+  }
+}
+
+// Integrate, the step's end (one thread): the drum turns (its speed
+// schedule integrated over the step), the clock moves on, the wall beads
+// follow the drum, and the list is stale once anything moved more than
+// skin/2 since its build (the next step's rebuild).
+void advance_clock(const StepScene& k, const StepCoefficients& c, double max_move2) {
+  State& s = k.s;
+  if (k.drum) s.drum_angle += drum_angle_increment(k.drum->speed, c.stage_time, c.stage_time + k.dt);
+  s.time += k.dt;
+  if (k.layer) max_move2 = std::max(max_move2, move_wall_layer(k.model, s));
+  ++s.step;
+  s.pair_list_stale = max_move2 > k.stale_limit;
+}
+
+// Check: stop before anything is written if a particle's update went bad
+// (non-finite, a jump beyond its radius, out of the drum) or a contact
+// overlaps beyond the smaller radius; name the particle and the likely cause
+// (sim/diagnosis.cpp), from its velocity before this step (A.34 undone).
+void check_step(const StepScene& k, const StepCoefficients& c, int64_t bad, int64_t deep) {
+  const int64_t n = k.n;
+  if (bad == n && deep == n) return;
+  const Particles& p = k.p;
+  const int64_t i = bad < n ? bad : deep;
+  const Vec3 v0 = (1.0 / c.keep) * (p.velocity(i) - c.dt_eff * (p.inv_mass[i] * p.force(i) + k.gravity));
+  const bool escaped = bad < n && k.drum && is_finite(p.position(i)) && outside_drum(*k.drum, p.x[i], p.y[i], p.z[i]);
+  report_fault(k.model, k.s, i, bad < n ? (escaped ? Fault::escaped : Fault::jump) : Fault::deep_overlap, v0);
+}
+
 }  // namespace
 
 void prepare(const Model& model, State& s) {
@@ -327,47 +578,21 @@ void adopt(const Model& model, State& s) {
   carry_histories(model, s);
 }
 
+// One step is: rebuild (if stale) -> pair forces -> gather -> boundaries ->
+// integrate -> check. The pair forces and the per-particle pass (gather,
+// boundaries, integrate, block by block: each touches only particle i's
+// values, so a block runs all three without waiting and its arrays stay in
+// L1/L2) run in one OpenMP region, each thread on the same range of
+// particles in both (thread_range).
 void advance(const Model& model, State& s, int64_t steps) {
-  Particles& p = s.particles;
-  PairList& L = s.pairs;
-  const int64_t n = static_cast<int64_t>(p.size());
-  const double dt = model.time_step;
-  const PeriodicImage image(model.domain.periodic,
-                            {model.domain.length().x, model.domain.length().y, model.domain.length().z});
-  const Vec3 g = model.gravity;
-  const bool planar = model.dimension == 2;
-  const double stale_limit = 0.25 * model.skin * model.skin;
-  const size_t n_walls = model.walls.size();
-  const Drum* drum = model.drum ? &*model.drum : nullptr;
-  const int64_t drum_slot_count = drum ? drum_slots(*drum) : 0;
-  const bool rolling = has_rolling(model);
-  const bool layer = drum && drum->wall_layer.size() > 0;
-  if (layer) place_wall_layer(model, s.drum_angle, s.time, p);  // the beads as this stage's drum moves them
-  if (L.start.size() != p.size() + 1) {
-    s.pair_list_stale = true;  // never built for these particles
-  } else if (L.active.size() != L.partner.size() || L.output.size() != L.partner.size() ||
-             L.reverse_start.size() != p.size() + 1) {
-    refresh_pair_index(L, p.size());  // a list restored without its derived arrays
-  }
-  if (s.wall_active.size() != s.wall_history.size() || s.drum_active.size() != s.drum_history.size())
-    derive_wall_active(s);
-  if (drum && s.drum_slot.size() != p.size()) assign_drum_slots(model, s);
-
+  const StepScene k = step_scene(model, s);
+  const int64_t n = k.n;
   const int threads = threads_for(n);
-  for (int64_t k = 0; k < steps; ++k) {
-    // Semi-implicit global damping (A.34): v' = keep v + dt_eff a; on only in its window of stage time.
-    const double stage_time = s.time - model.stage_start;
-    const double c = (stage_time >= model.global_damping_start && stage_time < model.global_damping_end)
-                         ? model.global_damping : 0.0;
-    const double keep = (1.0 / dt - 0.5 * c) / (1.0 / dt + 0.5 * c);
-    const double dt_eff = 1.0 / (1.0 / dt + 0.5 * c);
-    const double drum_speed = drum ? drum_speed_at(model, *drum, s.time) : 0.0;
-    double t0 = omp_get_wtime();
-    if (s.pair_list_stale) {
-      build_pair_list(model, p, L);
-      if (drum) assign_drum_slots(model, s);
-    }
-    double t1 = omp_get_wtime();
+  for (int64_t step = 0; step < steps; ++step) {
+    const StepCoefficients c = step_coefficients(k);
+    const double t0 = omp_get_wtime();
+    rebuild_if_stale(model, s);
+    const double t1 = omp_get_wtime();
     s.timing.neighbours += t1 - t0;
     double max_move2 = 0.0;
     int64_t bad = n;   // first particle whose update is not finite, jumps too far or leaves the drum
@@ -377,95 +602,22 @@ void advance(const Model& model, State& s, int64_t steps) {
 
 #pragma omp parallel num_threads(threads) reduction(max : max_move2) reduction(min : bad, deep)
     {
-      const ParticleRange range = thread_range(L, n, omp_get_thread_num(), omp_get_num_threads());
-      // Pair forces: each slot's force to the slot, each particle's sum over
-      // its own slots to its accumulators (no races).
-      for (int64_t lo = range.first; lo < range.last; lo += kBlock) {
-        const int64_t hi = std::min(range.last, lo + kBlock);
-        if (rolling)
-          pair_contacts<true>(model, image, dt, p, L, lo, hi, layer, deep);
-        else
-          pair_contacts<false>(model, image, dt, p, L, lo, hi, layer, deep);
-      }
+      const ParticleRange range = thread_range(k.L, n, omp_get_thread_num(), omp_get_num_threads());
+      pair_forces(k, range, deep);
 #pragma omp barrier
-      if (layer) {  // the wall beads' loads, from the positions before any moves (the for's barrier)
-#pragma omp for schedule(static)
-        for (int64_t i = 0; i < n; ++i)
-          if (p.fixed(i)) s.drum_load[i] = wall_bead_load(*drum, p, L, i);
-      }
+      if (k.layer) wall_layer_loads(k);
 #pragma omp master
       t_pairs_done = omp_get_wtime();
-      // Per-particle pass, block by block: (a) the slots where i is the
-      // partner, in slot order (the same sum for any thread count), (b) walls
-      // and drum, (c) the motion update (A.34, A.36-A.38). Each touches only
-      // particle i's values, so a block runs all three without waiting.
       double my_gather = 0.0, my_walls = 0.0;
       for (int64_t lo = range.first; lo < range.last; lo += kBlock) {
         const int64_t hi = std::min(range.last, lo + kBlock);
         const double ta = omp_get_wtime();
-        for (int64_t i = lo; i < hi; ++i) {
-          Vec3 f = p.force(i), m = p.torque(i);
-          for (int64_t q = L.reverse_start[i]; q < L.reverse_start[i + 1]; ++q) {
-            const int64_t sl = L.reverse_slot[q];
-            if (!L.active[sl]) continue;
-            const PairOutput& o = L.output[sl];
-            f -= o.force;
-            m += o.moment;
-          }
-          m = p.radius[i] * m;
-          if (rolling) {  // rolling torques: +own slots, -the partner's (contact/rolling_law.hpp)
-            Vec3 mr;
-            for (int64_t sl = L.start[i]; sl < L.start[i + 1]; ++sl) mr += L.output[sl].rolling;
-            for (int64_t q = L.reverse_start[i]; q < L.reverse_start[i + 1]; ++q) {
-              const int64_t sl = L.reverse_slot[q];
-              if (L.active[sl]) mr -= L.output[sl].rolling;
-            }
-            m += mr;
-          }
-          p.fx[i] = f.x; p.fy[i] = f.y; p.fz[i] = f.z;
-          p.tx[i] = m.x; p.ty[i] = m.y; p.tz[i] = m.z;
-        }
+        gather(k, lo, hi);
         const double tb = omp_get_wtime();
-        if (n_walls > 0 || drum) {
-          for (int64_t i = lo; i < hi; ++i) {
-            if (layer && p.fixed(i)) continue;  // part of the drum: its load is set above
-            Vec3 f, m;
-            for (size_t w = 0; w < n_walls; ++w)
-              if (!wall_contact(model, model.walls[w], p, i, s.time, s.wall_history[w * n + i],
-                                s.wall_active[w * n + i], f, m))
-                deep = std::min(deep, i);
-            if (drum && s.drum_slot[i] >= 0) {  // near the drum (sim/drum_slots.hpp)
-              const size_t h = drum_slot_count * static_cast<size_t>(s.drum_slot[i]);
-              drum_contacts(model, *drum, drum_speed, s.drum_angle, p, i, dt, &s.drum_history[h], &s.drum_active[h], f,
-                            m, s.drum_load[i]);
-            }
-            p.fx[i] += f.x; p.fy[i] += f.y; p.fz[i] += f.z;
-            p.tx[i] += m.x; p.ty[i] += m.y; p.tz[i] += m.z;
-          }
-        }
+        boundaries(k, c, lo, hi, deep);
         my_gather += tb - ta;
         my_walls += omp_get_wtime() - tb;
-        for (int64_t i = lo; i < hi; ++i) {
-          const double im = p.inv_mass[i], ii = p.inv_inertia[i];
-          if (layer && im == 0.0) continue;  // a wall bead: moved with the drum after the step
-          double vx = keep * p.vx[i] + dt_eff * (p.fx[i] * im + g.x);
-          double vy = keep * p.vy[i] + dt_eff * (p.fy[i] * im + g.y);
-          double vz = keep * p.vz[i] + dt_eff * (p.fz[i] * im + g.z);
-          double wx = keep * p.wx[i] + dt_eff * p.tx[i] * ii;
-          double wy = keep * p.wy[i] + dt_eff * p.ty[i] * ii;
-          double wz = keep * p.wz[i] + dt_eff * p.tz[i] * ii;
-          if (planar) { vz = 0.0; wx = 0.0; wy = 0.0; }
-          p.vx[i] = vx; p.vy[i] = vy; p.vz[i] = vz;
-          p.wx[i] = wx; p.wy[i] = wy; p.wz[i] = wz;
-          p.x[i] += vx * dt; p.y[i] += vy * dt; p.z[i] += vz * dt;
-          const double step2 = (vx * vx + vy * vy + vz * vz) * dt * dt;
-          const double mx = p.x[i] - L.x0[i], my = p.y[i] - L.y0[i], mz = p.z[i] - L.z0[i];
-          const double move2 = mx * mx + my * my + mz * mz;
-          if (!(move2 < 1e300) || !std::isfinite(wx + wy + wz) || step2 > p.radius[i] * p.radius[i] ||
-              (drum && outside_drum(*drum, p.x[i], p.y[i], p.z[i])))
-            bad = std::min(bad, i);
-          max_move2 = std::max(max_move2, move2);
-        }
+        integrate(k, c, lo, hi, bad, max_move2);
       }
 #pragma omp master
       {
@@ -480,19 +632,8 @@ void advance(const Model& model, State& s, int64_t steps) {
     s.timing.contacts += (t_pairs_done - t1) + t_gather;
     s.timing.walls += t_walls;
     s.timing.integration += (t2 - t_pairs_done) - t_gather - t_walls;
-    if (drum) s.drum_angle += drum_angle_increment(drum->speed, stage_time, stage_time + dt);
-    s.time += dt;
-    if (layer) max_move2 = std::max(max_move2, move_wall_layer(model, s));
-    ++s.step;
-    s.pair_list_stale = max_move2 > stale_limit;
-    if (bad < n || deep < n) {
-      // Stop before anything is written: name the particle and the likely
-      // cause (sim/diagnosis.cpp), from its velocity before this step.
-      const int64_t i = bad < n ? bad : deep;
-      const Vec3 v0 = (1.0 / keep) * (p.velocity(i) - dt_eff * (p.inv_mass[i] * p.force(i) + g));
-      const bool escaped = bad < n && drum && is_finite(p.position(i)) && outside_drum(*drum, p.x[i], p.y[i], p.z[i]);
-      report_fault(model, s, i, bad < n ? (escaped ? Fault::escaped : Fault::jump) : Fault::deep_overlap, v0);
-    }
+    advance_clock(k, c, max_move2);
+    check_step(k, c, bad, deep);
   }
 }
 

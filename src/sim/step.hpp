@@ -1,6 +1,7 @@
-// The time-step pipeline: neighbours -> pair contacts -> walls -> motion
-// update (thesis A.3: forces from the current positions and velocities,
-// then the semi-implicit velocity update A.34, then positions A.38).
+// The time-step pipeline, in named stages (sim/step.cpp): rebuild (if
+// stale) -> pair forces -> gather -> boundaries -> integrate -> check
+// (thesis A.3: forces from the current positions and velocities, then the
+// semi-implicit velocity update A.34, then positions A.38).
 #pragma once
 #include <cstdint>
 
