@@ -9,7 +9,7 @@ target_link_libraries(drumdem_model PUBLIC drumdem_core)
 add_library(drumdem_state STATIC state/particles.cpp state/pair_list.cpp)
 target_link_libraries(drumdem_state PUBLIC drumdem_core)
 
-add_library(drumdem_contact STATIC contact/law_registry.cpp)
+add_library(drumdem_contact STATIC contact/law_registry.cpp contact/pair_driver.cpp)
 target_link_libraries(drumdem_contact PUBLIC drumdem_model drumdem_state fmt::fmt)
 
 add_library(drumdem_neighbor STATIC neighbor/verlet.cpp)

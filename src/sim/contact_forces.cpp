@@ -91,7 +91,7 @@ struct ContactEvaluator::Impl {
     return k >= 0 ? L.history[k] : ContactHistory{};
   }
 
-  // The pair loop of sim/step.cpp for one slot (i < j), on a copy of the history.
+  // The pair driver (contact/pair_driver.hpp) for one slot (i < j), on a copy of the history.
   PairResult pair(int32_t i, int32_t j, int64_t sl) const {
     const Particles& q = *p;
     PairResult r;
