@@ -141,7 +141,7 @@ struct ContactEvaluator::Impl {
     return r;
   }
 
-  // A surface contact through the kernel (R* = r, m* = m), as sim/step.cpp
+  // A surface contact through the kernel (R* = r, m* = m), as boundary/plane_wall.cpp
   // and boundary/drum.cpp evaluate it.
   SurfaceResult surface(int32_t i, int32_t wall, const PairParams& pp, Vec3 n, double overlap, Vec3 v_wall,
                         const ContactHistory* stored, double wall_spin = 0.0) const {

@@ -7,9 +7,9 @@
 #include <fmt/format.h>
 
 #include "boundary/drum.hpp"
+#include "boundary/plane_wall.hpp"
 #include "boundary/wall_layer.hpp"
 #include "contact/pair_driver.hpp"
-#include "contact/pair_force.hpp"
 #include "core/threads.hpp"
 #include "core/error.hpp"
 #include "core/periodic.hpp"
@@ -19,45 +19,6 @@
 
 namespace drumdem {
 namespace {
-
-// Force of plane wall w on particle i (same kernel as a pair; R* = R, m* = m).
-// `active` flags a history in use: the history is read only while the
-// contact is open (touching, or held beyond touching by an adhesive law).
-// Returns false if the overlap exceeds the radius (the centre is behind the wall).
-inline bool wall_contact(const Model& model, const PlaneWall& w, const Particles& p, int64_t i, double t,
-                         ContactHistory& h, uint8_t& active, Vec3& f, Vec3& torque) {
-  const Vec3 x = p.position(i);
-  const Vec3 on_plane = w.point + t * w.velocity;
-  const double r = p.radius[i];
-  const double overlap = r - dot(x - on_plane, w.normal);
-  if (overlap <= 0.0) {
-    if (!active) return true;
-    if (!model.pair(p.material[i], w.material).beyond_contact) {
-      h = ContactHistory{};
-      active = 0;
-      return true;
-    }
-  }
-  const Vec3 n = -w.normal;  // from the particle to the wall
-  ContactGeometry g;
-  g.normal = n;
-  g.overlap = overlap;
-  g.relative_velocity = p.velocity(i) + r * cross(p.spin(i), n) - w.velocity;
-  g.effective_radius = r;
-  g.effective_mass = p.mass[i];
-  const PairParams& pp = model.pair(p.material[i], w.material);
-  if (pp.laws.rolling != 0) {  // a plane wall does not turn
-    g.relative_spin = p.spin(i);
-    g.rolling_inertia = wall_rolling_inertia(p.mass[i], r, p.inv_inertia[i]);
-  }
-  const ContactForce c = contact_force(pp, g, model.time_step, h);
-  active = c.open;
-  f += c.force;
-  Vec3 moment = -r * cross(n, c.tangential);  // with the rolling torque before the sum (the report's order)
-  if (pp.laws.rolling != 0) moment += c.rolling;
-  torque += moment;
-  return overlap <= r;
-}
 
 // Particles per block of the per-particle pass (gather, walls, motion): the
 // block's arrays stay in L1/L2 from one sub-phase to the next.
@@ -332,13 +293,11 @@ void boundaries(const StepScene& k, const StepCoefficients& c, int64_t lo, int64
   const Model& model = k.model;
   State& s = k.s;
   Particles& p = k.p;
-  const int64_t n = k.n;
   for (int64_t i = lo; i < hi; ++i) {
     if (k.layer && p.fixed(i)) continue;  // part of the drum: its load is set by wall_layer_loads
     Vec3 f, m;
-    for (size_t w = 0; w < k.n_walls; ++w)
-      if (!wall_contact(model, model.walls[w], p, i, s.time, s.wall_history[w * n + i], s.wall_active[w * n + i], f, m))
-        deep = std::min(deep, i);
+    if (k.n_walls > 0 && !plane_wall_contacts(model, p, i, s.time, s.wall_history.data(), s.wall_active.data(), f, m))
+      deep = std::min(deep, i);
     if (k.drum && s.drum_slot[i] >= 0) {  // near the drum (sim/drum_slots.hpp)
       const size_t h = k.drum_slot_count * static_cast<size_t>(s.drum_slot[i]);
       drum_contacts(model, *k.drum, c.drum_speed, s.drum_angle, p, i, k.dt, &s.drum_history[h], &s.drum_active[h], f, m,
