@@ -91,7 +91,7 @@ struct ContactEvaluator::Impl {
     return k >= 0 ? L.history[k] : ContactHistory{};
   }
 
-  // The pair loop of sim/step.cpp for one slot (i < j), on a copy of the history.
+  // The pair driver (contact/pair_driver.hpp) for one slot (i < j), on a copy of the history.
   PairResult pair(int32_t i, int32_t j, int64_t sl) const {
     const Particles& q = *p;
     PairResult r;
@@ -141,7 +141,7 @@ struct ContactEvaluator::Impl {
     return r;
   }
 
-  // A surface contact through the kernel (R* = r, m* = m), as sim/step.cpp
+  // A surface contact through the kernel (R* = r, m* = m), as boundary/plane_wall.cpp
   // and boundary/drum.cpp evaluate it.
   SurfaceResult surface(int32_t i, int32_t wall, const PairParams& pp, Vec3 n, double overlap, Vec3 v_wall,
                         const ContactHistory* stored, double wall_spin = 0.0) const {

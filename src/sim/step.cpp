@@ -7,8 +7,9 @@
 #include <fmt/format.h>
 
 #include "boundary/drum.hpp"
+#include "boundary/plane_wall.hpp"
 #include "boundary/wall_layer.hpp"
-#include "contact/pair_force.hpp"
+#include "contact/pair_driver.hpp"
 #include "core/threads.hpp"
 #include "core/error.hpp"
 #include "core/periodic.hpp"
@@ -18,60 +19,6 @@
 
 namespace drumdem {
 namespace {
-
-// Force of plane wall w on particle i (same kernel as a pair; R* = R, m* = m).
-// `active` flags a history in use: the history is read only while the
-// contact is open (touching, or held beyond touching by an adhesive law).
-// Returns false if the overlap exceeds the radius (the centre is behind the wall).
-inline bool wall_contact(const Model& model, const PlaneWall& w, const Particles& p, int64_t i, double t,
-                         ContactHistory& h, uint8_t& active, Vec3& f, Vec3& torque) {
-  const Vec3 x = p.position(i);
-  const Vec3 on_plane = w.point + t * w.velocity;
-  const double r = p.radius[i];
-  const double overlap = r - dot(x - on_plane, w.normal);
-  if (overlap <= 0.0) {
-    if (!active) return true;
-    if (!model.pair(p.material[i], w.material).beyond_contact) {
-      h = ContactHistory{};
-      active = 0;
-      return true;
-    }
-  }
-  const Vec3 n = -w.normal;  // from the particle to the wall
-  ContactGeometry g;
-  g.normal = n;
-  g.overlap = overlap;
-  g.relative_velocity = p.velocity(i) + r * cross(p.spin(i), n) - w.velocity;
-  g.effective_radius = r;
-  g.effective_mass = p.mass[i];
-  const PairParams& pp = model.pair(p.material[i], w.material);
-  if (pp.laws.rolling != 0) {  // a plane wall does not turn
-    g.relative_spin = p.spin(i);
-    g.rolling_inertia = wall_rolling_inertia(p.mass[i], r, p.inv_inertia[i]);
-  }
-  const ContactForce c = contact_force(pp, g, model.time_step, h);
-  active = c.open;
-  f += c.force;
-  Vec3 moment = -r * cross(n, c.tangential);  // with the rolling torque before the sum (the report's order)
-  if (pp.laws.rolling != 0) moment += c.rolling;
-  torque += moment;
-  return overlap <= r;
-}
-
-// A pair contact that opens: history and output zeroed once.
-inline void close_pair_contact(PairList& L, int64_t sl) {
-  L.history[sl] = ContactHistory{};
-  L.output[sl] = PairOutput{};
-  L.active[sl] = 0;
-}
-
-// A pair contact whose laws do not run in lanes, through contact_force.
-[[gnu::noinline]] void other_pair_contact(const PairParams& pp, const ContactGeometry& geo, double dt, PairList& L,
-                                          int64_t sl) {
-  const ContactForce cf = contact_force(pp, geo, dt, L.history[sl]);
-  L.active[sl] = cf.open;
-  L.output[sl] = cf.open ? PairOutput{cf.force, -cross(geo.normal, cf.tangential), cf.rolling} : PairOutput{};
-}
 
 // Particles per block of the per-particle pass (gather, walls, motion): the
 // block's arrays stay in L1/L2 from one sub-phase to the next.
@@ -153,105 +100,6 @@ double move_wall_layer(const Model& model, State& s) {
   return move2;
 }
 
-// The pair contacts of particles [lo, hi): every slot (i, j) of their half
-// lists, in slot order. A slot whose contact is open (touching, or held
-// beyond touching by an adhesive law) gets its force in output[slot] and
-// active = 1; one apart and not open is skipped after the distance test
-// (history and output are zeroed once, when the contact closes). The laws
-// are dispatched on the pair's ids (contact/law_registry.hpp); those that
-// run in lanes (Mindlin-Deresiewicz) are queued and evaluated kLanes at a
-// time (contact/pair_force.hpp), the others at once. Then each particle's
-// sum over its own slots, in slot order, goes to its force and torque
-// accumulators (the gather adds the slots where it is the partner). `deep`
-// gets the smallest i of a contact overlapping beyond the smaller radius.
-// Rolling: some pair of the model resists rolling (without, the loop has no
-// rolling code at all). layer: the drum has a wall layer (boundary/wall_layer.hpp).
-template <bool Rolling>
-void pair_contacts(const Model& model, const PeriodicImage& image, double dt, Particles& p, PairList& L, int64_t lo,
-                   int64_t hi, bool layer, int64_t& deep) {
-  MdBatch batch;
-  for (int64_t i = lo; i < hi; ++i) {
-    const double xi = p.x[i], yi = p.y[i], zi = p.z[i], ri = p.radius[i], mass_i = p.mass[i];
-    const bool fixed_i = layer && p.fixed(i);
-    const Vec3 vi = p.velocity(i), wi = p.spin(i);
-    const int32_t mi = p.material[i];
-    for (int64_t sl = L.start[i]; sl < L.start[i + 1]; ++sl) {
-      const int32_t j = L.partner[sl];
-      const double dx = image.fold(0, p.x[j] - xi), dy = image.fold(1, p.y[j] - yi), dz = image.fold(2, p.z[j] - zi);
-      const double d2 = dx * dx + dy * dy + dz * dz, rj = p.radius[j], rsum = ri + rj;
-      if (d2 >= rsum * rsum) {
-        // Apart. An open contact closes here unless its law holds it beyond
-        // touching (adhesion), which the law then decides below.
-        if (!L.active[sl]) continue;
-        if (!model.pair(mi, p.material[j]).beyond_contact) {
-          close_pair_contact(L, sl);
-          continue;
-        }
-      }
-      const double d = std::sqrt(d2), inv_d = 1.0 / d;
-      if (d < (ri > rj ? ri : rj)) deep = std::min(deep, i);  // overlap beyond the smaller radius
-      const Vec3 nrm{dx * inv_d, dy * inv_d, dz * inv_d};
-      ContactGeometry geo;
-      geo.normal = nrm;
-      geo.overlap = rsum - d;
-      geo.relative_velocity = vi - p.velocity(j) + cross(ri * wi + rj * p.spin(j), nrm);
-      geo.effective_radius = ri * rj / rsum;
-      geo.effective_mass = mass_i * p.mass[j] / (mass_i + p.mass[j]);
-      const PairParams& pp = model.pair(mi, p.material[j]);
-      if (Rolling && pp.laws.rolling != 0) {
-        geo.relative_spin = wi - p.spin(j);
-        geo.rolling_inertia = pair_rolling_inertia(mass_i, ri, p.inv_inertia[i], p.mass[j], rj, p.inv_inertia[j]);
-      }
-      if (layer && (fixed_i || p.fixed(j))) [[unlikely]] {
-        // A bead of the wall layer is part of the drum: m* and I_r of the
-        // free particle alone, as on a wall. Two beads are one rigid body.
-        if (fixed_i && p.fixed(j)) continue;
-        const int64_t f = fixed_i ? j : i;
-        geo.effective_mass = p.mass[f];
-        geo.rolling_inertia = wall_rolling_inertia(p.mass[f], p.radius[f], p.inv_inertia[f]);
-      }
-      ContactHistory& h = L.history[sl];
-      // Laws evaluated in lanes are queued after their normal step; the
-      // others take the generic path, out of line.
-      with_law<TangentialLaws>(pp.laws.tangential, [&]<class TL>() __attribute__((always_inline)) {
-        if constexpr (TL::lanes) {
-          with_law<NormalLaws>(pp.laws.normal, [&]<class NL>() __attribute__((always_inline)) {
-            if (!contact_holds<NL>(pp, geo, h)) {
-              close_pair_contact(L, sl);
-              return;
-            }
-            L.active[sl] = 1;
-            const NormalStep ns = NL::step(pp, geo, h);
-            batch.add(pp, h, L.output[sl], nrm, geo.relative_velocity, geo.effective_mass, ns);
-            if (Rolling && pp.laws.rolling != 0) batch.add_rolling(pp, geo, h);  // in the same lanes
-            if (batch.count == kLanes) {
-              md_contact_batch(batch, dt);
-              if constexpr (Rolling) rolling_contact_batch(batch, dt);
-              batch.count = 0;
-            }
-          });
-        } else {
-          other_pair_contact(pp, geo, dt, L, sl);
-        }
-      });
-    }
-  }
-  for (int k = 0; k < batch.count; ++k) {
-    md_contact_lane(batch, k, dt);
-    if constexpr (Rolling) rolling_contact_lane(batch, k, dt);
-  }
-  for (int64_t i = lo; i < hi; ++i) {
-    Vec3 f, t;
-    for (int64_t sl = L.start[i]; sl < L.start[i + 1]; ++sl) {
-      const PairOutput& o = L.output[sl];  // zero for a pair apart
-      f += o.force;
-      t += o.moment;
-    }
-    p.fx[i] = f.x; p.fy[i] = f.y; p.fz[i] = f.z;
-    p.tx[i] = t.x; p.ty[i] = t.y; p.tz[i] = t.z;
-  }
-}
-
 // The wall and drum flags from their histories (after a restore or a resize).
 void derive_wall_active(State& s) {
   s.wall_active.resize(s.wall_history.size());
@@ -285,6 +133,255 @@ void carry_histories(const Model& model, State& s) {
         carried_history(model.pair(p.material[i], k == drum_wall ? model.drum->material : model.drum->cap_material), h);
     }
   }
+}
+
+// What every step of one advance() call reads: the model's constants and the
+// state's arrays, fixed for the call.
+struct StepScene {
+  const Model& model;
+  State& s;
+  Particles& p;
+  PairList& L;
+  int64_t n;
+  double dt;  // s
+  PeriodicImage image;
+  Vec3 gravity;  // m/s^2
+  bool planar;   // 2D: z, omega_x and omega_y held at zero
+  size_t n_walls;
+  const Drum* drum;  // null without a drum
+  int64_t drum_slot_count;
+  bool rolling;        // some pair resists rolling: without, the sums have no rolling code
+  bool layer;          // the drum has a wall layer of fixed beads (boundary/wall_layer.hpp)
+  double stale_limit;  // (skin/2)^2: a larger squared move since the build makes the list stale, m^2
+};
+
+// The scene of an advance() call, with the state's derived arrays made to fit
+// it first: the wall beads placed for this stage's drum, the list's index
+// (a list restored without it) and the wall, drum and slot flags (a restored
+// or resized state).
+StepScene step_scene(const Model& model, State& s) {
+  Particles& p = s.particles;
+  PairList& L = s.pairs;
+  const Drum* drum = model.drum ? &*model.drum : nullptr;
+  const StepScene k{
+      model,
+      s,
+      p,
+      L,
+      static_cast<int64_t>(p.size()),
+      model.time_step,
+      PeriodicImage(model.domain.periodic, {model.domain.length().x, model.domain.length().y, model.domain.length().z}),
+      model.gravity,
+      model.dimension == 2,
+      model.walls.size(),
+      drum,
+      drum ? drum_slots(*drum) : 0,
+      has_rolling(model),
+      drum && drum->wall_layer.size() > 0,
+      0.25 * model.skin * model.skin};
+  if (k.layer) place_wall_layer(model, s.drum_angle, s.time, p);  // the beads as this stage's drum moves them
+  if (L.start.size() != p.size() + 1) {
+    s.pair_list_stale = true;  // never built for these particles
+  } else if (L.active.size() != L.partner.size() || L.output.size() != L.partner.size() ||
+             L.reverse_start.size() != p.size() + 1) {
+    refresh_pair_index(L, p.size());  // a list restored without its derived arrays
+  }
+  if (s.wall_active.size() != s.wall_history.size() || s.drum_active.size() != s.drum_history.size())
+    derive_wall_active(s);
+  if (drum && s.drum_slot.size() != p.size()) assign_drum_slots(model, s);
+  return k;
+}
+
+// This step's coefficients, from the state's time at its start.
+struct StepCoefficients {
+  double stage_time;  // s since the stage began
+  double keep;        // A.34 with semi-implicit global damping: v' = keep v + dt_eff a
+  double dt_eff;      // s
+  double drum_speed;  // rad/s (0 without a drum)
+};
+
+StepCoefficients step_coefficients(const StepScene& k) {
+  const Model& model = k.model;
+  const double dt = k.dt;
+  StepCoefficients c;
+  c.stage_time = k.s.time - model.stage_start;
+  // The global damping is on only in its window of stage time.
+  const double damping = (c.stage_time >= model.global_damping_start && c.stage_time < model.global_damping_end)
+                             ? model.global_damping
+                             : 0.0;
+  c.keep = (1.0 / dt - 0.5 * damping) / (1.0 / dt + 0.5 * damping);
+  c.dt_eff = 1.0 / (1.0 / dt + 0.5 * damping);
+  c.drum_speed = k.drum ? drum_speed_at(model, *k.drum, k.s.time) : 0.0;
+  return c;
+}
+
+// Rebuild: once a particle has moved more than skin/2 since the last build,
+// the Verlet list is built again (neighbor/verlet.cpp: carrying the open
+// contacts' histories) and the particles it finds near the drum get their
+// drum-history slots (sim/drum_slots.hpp). Between builds the list holds
+// every pair that can touch, and only particles with a slot can reach the drum.
+void rebuild_if_stale(const Model& model, State& s) {
+  if (!s.pair_list_stale) return;
+  build_pair_list(model, s.particles, s.pairs);
+  if (model.drum) assign_drum_slots(model, s);
+}
+
+// Pair forces: the thread's particles block by block, each slot's force into
+// the slot and each particle's sum over its own slots into its accumulators
+// (contact/pair_driver.hpp). No slot is written by two threads: no atomics.
+void pair_forces(const StepScene& k, ParticleRange range, int64_t& deep) {
+  for (int64_t lo = range.first; lo < range.last; lo += kBlock) {
+    const int64_t hi = std::min(range.last, lo + kBlock);
+    if (k.rolling)
+      pair_contacts<true>(k.model, k.image, k.dt, k.p, k.L, lo, hi, k.layer, deep);
+    else
+      pair_contacts<false>(k.model, k.image, k.dt, k.p, k.L, lo, hi, k.layer, deep);
+  }
+}
+
+// Gather, particles [lo, hi): the slots where i is the partner (through the
+// reverse index) added in slot order to i's own sum, so the total does not
+// depend on which thread wrote which slot (bit-identical for any thread
+// count); the moments -n x T scaled by r_i, and the rolling torques: + its
+// own slots', - those where it is the partner (contact/rolling_law.hpp).
+void gather(const StepScene& k, int64_t lo, int64_t hi) {
+  Particles& p = k.p;
+  const PairList& L = k.L;
+  for (int64_t i = lo; i < hi; ++i) {
+    Vec3 f = p.force(i), m = p.torque(i);
+    for (int64_t q = L.reverse_start[i]; q < L.reverse_start[i + 1]; ++q) {
+      const int64_t sl = L.reverse_slot[q];
+      if (!L.active[sl]) continue;
+      const PairOutput& o = L.output[sl];
+      f -= o.force;
+      m += o.moment;
+    }
+    m = p.radius[i] * m;
+    if (k.rolling) {
+      Vec3 mr;
+      for (int64_t sl = L.start[i]; sl < L.start[i + 1]; ++sl) mr += L.output[sl].rolling;
+      for (int64_t q = L.reverse_start[i]; q < L.reverse_start[i + 1]; ++q) {
+        const int64_t sl = L.reverse_slot[q];
+        if (L.active[sl]) mr -= L.output[sl].rolling;
+      }
+      m += mr;
+    }
+    p.fx[i] = f.x;
+    p.fy[i] = f.y;
+    p.fz[i] = f.z;
+    p.tx[i] = m.x;
+    p.ty[i] = m.y;
+    p.tz[i] = m.z;
+  }
+}
+
+// Boundaries, the wall layer's part (all threads, after the pair forces):
+// each wall bead's load on the drum from its pair contacts, read before any
+// particle moves (the for's barrier keeps the moves after it).
+void wall_layer_loads(const StepScene& k) {
+#pragma omp for schedule(static)
+  for (int64_t i = 0; i < k.n; ++i)
+    if (k.p.fixed(i)) k.s.drum_load[i] = wall_bead_load(*k.drum, k.p, k.L, i);
+}
+
+// Boundaries, particles [lo, hi): plane walls and the drum (wall, caps,
+// facets, lifters: boundary/drum.hpp) through the pair kernels, added to
+// the gathered force and torque; a particle without a drum slot is not near
+// the drum. `deep` gets a particle whose centre went behind a plane wall.
+void boundaries(const StepScene& k, const StepCoefficients& c, int64_t lo, int64_t hi, int64_t& deep) {
+  if (k.n_walls == 0 && !k.drum) return;
+  const Model& model = k.model;
+  State& s = k.s;
+  Particles& p = k.p;
+  for (int64_t i = lo; i < hi; ++i) {
+    if (k.layer && p.fixed(i)) continue;  // part of the drum: its load is set by wall_layer_loads
+    Vec3 f, m;
+    if (k.n_walls > 0 && !plane_wall_contacts(model, p, i, s.time, s.wall_history.data(), s.wall_active.data(), f, m))
+      deep = std::min(deep, i);
+    if (k.drum && s.drum_slot[i] >= 0) {  // near the drum (sim/drum_slots.hpp)
+      const size_t h = k.drum_slot_count * static_cast<size_t>(s.drum_slot[i]);
+      drum_contacts(model, *k.drum, c.drum_speed, s.drum_angle, p, i, k.dt, &s.drum_history[h], &s.drum_active[h], f, m,
+                    s.drum_load[i]);
+    }
+    p.fx[i] += f.x;
+    p.fy[i] += f.y;
+    p.fz[i] += f.z;
+    p.tx[i] += m.x;
+    p.ty[i] += m.y;
+    p.tz[i] += m.z;
+  }
+}
+
+// Integrate, particles [lo, hi): the semi-implicit update (A.34, A.36-A.38)
+// v' = keep v + dt_eff (F/m + g), omega' = keep omega + dt_eff T/I, then
+// x' = x + v' dt; in 2D z, omega_x and omega_y stay zero. A wall bead is
+// moved with the drum after the step (advance_clock). `max_move2` gets the
+// largest squared move since the list was built (the staleness test);
+// `bad` a particle whose update is not finite, jumps more than its radius
+// in one step or leaves the drum (reported by check_step).
+void integrate(const StepScene& k, const StepCoefficients& c, int64_t lo, int64_t hi, int64_t& bad, double& max_move2) {
+  Particles& p = k.p;
+  const PairList& L = k.L;
+  const Vec3 g = k.gravity;
+  const double dt = k.dt, keep = c.keep, dt_eff = c.dt_eff;
+  for (int64_t i = lo; i < hi; ++i) {
+    const double im = p.inv_mass[i], ii = p.inv_inertia[i];
+    if (k.layer && im == 0.0) continue;  // a wall bead: moved with the drum after the step
+    double vx = keep * p.vx[i] + dt_eff * (p.fx[i] * im + g.x);
+    double vy = keep * p.vy[i] + dt_eff * (p.fy[i] * im + g.y);
+    double vz = keep * p.vz[i] + dt_eff * (p.fz[i] * im + g.z);
+    double wx = keep * p.wx[i] + dt_eff * p.tx[i] * ii;
+    double wy = keep * p.wy[i] + dt_eff * p.ty[i] * ii;
+    double wz = keep * p.wz[i] + dt_eff * p.tz[i] * ii;
+    if (k.planar) {
+      vz = 0.0;
+      wx = 0.0;
+      wy = 0.0;
+    }
+    p.vx[i] = vx;
+    p.vy[i] = vy;
+    p.vz[i] = vz;
+    p.wx[i] = wx;
+    p.wy[i] = wy;
+    p.wz[i] = wz;
+    p.x[i] += vx * dt;
+    p.y[i] += vy * dt;
+    p.z[i] += vz * dt;
+    const double step2 = (vx * vx + vy * vy + vz * vz) * dt * dt;
+    const double mx = p.x[i] - L.x0[i], my = p.y[i] - L.y0[i], mz = p.z[i] - L.z0[i];
+    const double move2 = mx * mx + my * my + mz * mz;
+    if (!(move2 < 1e300) || !std::isfinite(wx + wy + wz) || step2 > p.radius[i] * p.radius[i] ||
+        (k.drum && outside_drum(*k.drum, p.x[i], p.y[i], p.z[i])))
+      bad = std::min(bad, i);
+    max_move2 = std::max(max_move2, move2);
+  }
+}
+
+// Integrate, the step's end (one thread): the drum turns (its speed
+// schedule integrated over the step), the clock moves on, the wall beads
+// follow the drum, and the list is stale once anything moved more than
+// skin/2 since its build (the next step's rebuild).
+void advance_clock(const StepScene& k, const StepCoefficients& c, double max_move2) {
+  State& s = k.s;
+  if (k.drum) s.drum_angle += drum_angle_increment(k.drum->speed, c.stage_time, c.stage_time + k.dt);
+  s.time += k.dt;
+  if (k.layer) max_move2 = std::max(max_move2, move_wall_layer(k.model, s));
+  ++s.step;
+  s.pair_list_stale = max_move2 > k.stale_limit;
+}
+
+// Check: stop before anything is written if a particle's update went bad
+// (non-finite, a jump beyond its radius, out of the drum) or a contact
+// overlaps beyond the smaller radius; name the particle and the likely cause
+// (sim/diagnosis.cpp), from its velocity before this step (A.34 undone).
+void check_step(const StepScene& k, const StepCoefficients& c, int64_t bad, int64_t deep) {
+  const int64_t n = k.n;
+  if (bad == n && deep == n) return;
+  const Particles& p = k.p;
+  const int64_t i = bad < n ? bad : deep;
+  const Vec3 v0 = (1.0 / c.keep) * (p.velocity(i) - c.dt_eff * (p.inv_mass[i] * p.force(i) + k.gravity));
+  const bool escaped = bad < n && k.drum && is_finite(p.position(i)) && outside_drum(*k.drum, p.x[i], p.y[i], p.z[i]);
+  report_fault(k.model, k.s, i, bad < n ? (escaped ? Fault::escaped : Fault::jump) : Fault::deep_overlap, v0);
 }
 
 }  // namespace
@@ -327,47 +424,21 @@ void adopt(const Model& model, State& s) {
   carry_histories(model, s);
 }
 
+// One step is: rebuild (if stale) -> pair forces -> gather -> boundaries ->
+// integrate -> check. The pair forces and the per-particle pass (gather,
+// boundaries, integrate, block by block: each touches only particle i's
+// values, so a block runs all three without waiting and its arrays stay in
+// L1/L2) run in one OpenMP region, each thread on the same range of
+// particles in both (thread_range).
 void advance(const Model& model, State& s, int64_t steps) {
-  Particles& p = s.particles;
-  PairList& L = s.pairs;
-  const int64_t n = static_cast<int64_t>(p.size());
-  const double dt = model.time_step;
-  const PeriodicImage image(model.domain.periodic,
-                            {model.domain.length().x, model.domain.length().y, model.domain.length().z});
-  const Vec3 g = model.gravity;
-  const bool planar = model.dimension == 2;
-  const double stale_limit = 0.25 * model.skin * model.skin;
-  const size_t n_walls = model.walls.size();
-  const Drum* drum = model.drum ? &*model.drum : nullptr;
-  const int64_t drum_slot_count = drum ? drum_slots(*drum) : 0;
-  const bool rolling = has_rolling(model);
-  const bool layer = drum && drum->wall_layer.size() > 0;
-  if (layer) place_wall_layer(model, s.drum_angle, s.time, p);  // the beads as this stage's drum moves them
-  if (L.start.size() != p.size() + 1) {
-    s.pair_list_stale = true;  // never built for these particles
-  } else if (L.active.size() != L.partner.size() || L.output.size() != L.partner.size() ||
-             L.reverse_start.size() != p.size() + 1) {
-    refresh_pair_index(L, p.size());  // a list restored without its derived arrays
-  }
-  if (s.wall_active.size() != s.wall_history.size() || s.drum_active.size() != s.drum_history.size())
-    derive_wall_active(s);
-  if (drum && s.drum_slot.size() != p.size()) assign_drum_slots(model, s);
-
+  const StepScene k = step_scene(model, s);
+  const int64_t n = k.n;
   const int threads = threads_for(n);
-  for (int64_t k = 0; k < steps; ++k) {
-    // Semi-implicit global damping (A.34): v' = keep v + dt_eff a; on only in its window of stage time.
-    const double stage_time = s.time - model.stage_start;
-    const double c = (stage_time >= model.global_damping_start && stage_time < model.global_damping_end)
-                         ? model.global_damping : 0.0;
-    const double keep = (1.0 / dt - 0.5 * c) / (1.0 / dt + 0.5 * c);
-    const double dt_eff = 1.0 / (1.0 / dt + 0.5 * c);
-    const double drum_speed = drum ? drum_speed_at(model, *drum, s.time) : 0.0;
-    double t0 = omp_get_wtime();
-    if (s.pair_list_stale) {
-      build_pair_list(model, p, L);
-      if (drum) assign_drum_slots(model, s);
-    }
-    double t1 = omp_get_wtime();
+  for (int64_t step = 0; step < steps; ++step) {
+    const StepCoefficients c = step_coefficients(k);
+    const double t0 = omp_get_wtime();
+    rebuild_if_stale(model, s);
+    const double t1 = omp_get_wtime();
     s.timing.neighbours += t1 - t0;
     double max_move2 = 0.0;
     int64_t bad = n;   // first particle whose update is not finite, jumps too far or leaves the drum
@@ -377,95 +448,22 @@ void advance(const Model& model, State& s, int64_t steps) {
 
 #pragma omp parallel num_threads(threads) reduction(max : max_move2) reduction(min : bad, deep)
     {
-      const ParticleRange range = thread_range(L, n, omp_get_thread_num(), omp_get_num_threads());
-      // Pair forces: each slot's force to the slot, each particle's sum over
-      // its own slots to its accumulators (no races).
-      for (int64_t lo = range.first; lo < range.last; lo += kBlock) {
-        const int64_t hi = std::min(range.last, lo + kBlock);
-        if (rolling)
-          pair_contacts<true>(model, image, dt, p, L, lo, hi, layer, deep);
-        else
-          pair_contacts<false>(model, image, dt, p, L, lo, hi, layer, deep);
-      }
+      const ParticleRange range = thread_range(k.L, n, omp_get_thread_num(), omp_get_num_threads());
+      pair_forces(k, range, deep);
 #pragma omp barrier
-      if (layer) {  // the wall beads' loads, from the positions before any moves (the for's barrier)
-#pragma omp for schedule(static)
-        for (int64_t i = 0; i < n; ++i)
-          if (p.fixed(i)) s.drum_load[i] = wall_bead_load(*drum, p, L, i);
-      }
+      if (k.layer) wall_layer_loads(k);
 #pragma omp master
       t_pairs_done = omp_get_wtime();
-      // Per-particle pass, block by block: (a) the slots where i is the
-      // partner, in slot order (the same sum for any thread count), (b) walls
-      // and drum, (c) the motion update (A.34, A.36-A.38). Each touches only
-      // particle i's values, so a block runs all three without waiting.
       double my_gather = 0.0, my_walls = 0.0;
       for (int64_t lo = range.first; lo < range.last; lo += kBlock) {
         const int64_t hi = std::min(range.last, lo + kBlock);
         const double ta = omp_get_wtime();
-        for (int64_t i = lo; i < hi; ++i) {
-          Vec3 f = p.force(i), m = p.torque(i);
-          for (int64_t q = L.reverse_start[i]; q < L.reverse_start[i + 1]; ++q) {
-            const int64_t sl = L.reverse_slot[q];
-            if (!L.active[sl]) continue;
-            const PairOutput& o = L.output[sl];
-            f -= o.force;
-            m += o.moment;
-          }
-          m = p.radius[i] * m;
-          if (rolling) {  // rolling torques: +own slots, -the partner's (contact/rolling_law.hpp)
-            Vec3 mr;
-            for (int64_t sl = L.start[i]; sl < L.start[i + 1]; ++sl) mr += L.output[sl].rolling;
-            for (int64_t q = L.reverse_start[i]; q < L.reverse_start[i + 1]; ++q) {
-              const int64_t sl = L.reverse_slot[q];
-              if (L.active[sl]) mr -= L.output[sl].rolling;
-            }
-            m += mr;
-          }
-          p.fx[i] = f.x; p.fy[i] = f.y; p.fz[i] = f.z;
-          p.tx[i] = m.x; p.ty[i] = m.y; p.tz[i] = m.z;
-        }
+        gather(k, lo, hi);
         const double tb = omp_get_wtime();
-        if (n_walls > 0 || drum) {
-          for (int64_t i = lo; i < hi; ++i) {
-            if (layer && p.fixed(i)) continue;  // part of the drum: its load is set above
-            Vec3 f, m;
-            for (size_t w = 0; w < n_walls; ++w)
-              if (!wall_contact(model, model.walls[w], p, i, s.time, s.wall_history[w * n + i],
-                                s.wall_active[w * n + i], f, m))
-                deep = std::min(deep, i);
-            if (drum && s.drum_slot[i] >= 0) {  // near the drum (sim/drum_slots.hpp)
-              const size_t h = drum_slot_count * static_cast<size_t>(s.drum_slot[i]);
-              drum_contacts(model, *drum, drum_speed, s.drum_angle, p, i, dt, &s.drum_history[h], &s.drum_active[h], f,
-                            m, s.drum_load[i]);
-            }
-            p.fx[i] += f.x; p.fy[i] += f.y; p.fz[i] += f.z;
-            p.tx[i] += m.x; p.ty[i] += m.y; p.tz[i] += m.z;
-          }
-        }
+        boundaries(k, c, lo, hi, deep);
         my_gather += tb - ta;
         my_walls += omp_get_wtime() - tb;
-        for (int64_t i = lo; i < hi; ++i) {
-          const double im = p.inv_mass[i], ii = p.inv_inertia[i];
-          if (layer && im == 0.0) continue;  // a wall bead: moved with the drum after the step
-          double vx = keep * p.vx[i] + dt_eff * (p.fx[i] * im + g.x);
-          double vy = keep * p.vy[i] + dt_eff * (p.fy[i] * im + g.y);
-          double vz = keep * p.vz[i] + dt_eff * (p.fz[i] * im + g.z);
-          double wx = keep * p.wx[i] + dt_eff * p.tx[i] * ii;
-          double wy = keep * p.wy[i] + dt_eff * p.ty[i] * ii;
-          double wz = keep * p.wz[i] + dt_eff * p.tz[i] * ii;
-          if (planar) { vz = 0.0; wx = 0.0; wy = 0.0; }
-          p.vx[i] = vx; p.vy[i] = vy; p.vz[i] = vz;
-          p.wx[i] = wx; p.wy[i] = wy; p.wz[i] = wz;
-          p.x[i] += vx * dt; p.y[i] += vy * dt; p.z[i] += vz * dt;
-          const double step2 = (vx * vx + vy * vy + vz * vz) * dt * dt;
-          const double mx = p.x[i] - L.x0[i], my = p.y[i] - L.y0[i], mz = p.z[i] - L.z0[i];
-          const double move2 = mx * mx + my * my + mz * mz;
-          if (!(move2 < 1e300) || !std::isfinite(wx + wy + wz) || step2 > p.radius[i] * p.radius[i] ||
-              (drum && outside_drum(*drum, p.x[i], p.y[i], p.z[i])))
-            bad = std::min(bad, i);
-          max_move2 = std::max(max_move2, move2);
-        }
+        integrate(k, c, lo, hi, bad, max_move2);
       }
 #pragma omp master
       {
@@ -480,19 +478,8 @@ void advance(const Model& model, State& s, int64_t steps) {
     s.timing.contacts += (t_pairs_done - t1) + t_gather;
     s.timing.walls += t_walls;
     s.timing.integration += (t2 - t_pairs_done) - t_gather - t_walls;
-    if (drum) s.drum_angle += drum_angle_increment(drum->speed, stage_time, stage_time + dt);
-    s.time += dt;
-    if (layer) max_move2 = std::max(max_move2, move_wall_layer(model, s));
-    ++s.step;
-    s.pair_list_stale = max_move2 > stale_limit;
-    if (bad < n || deep < n) {
-      // Stop before anything is written: name the particle and the likely
-      // cause (sim/diagnosis.cpp), from its velocity before this step.
-      const int64_t i = bad < n ? bad : deep;
-      const Vec3 v0 = (1.0 / keep) * (p.velocity(i) - dt_eff * (p.inv_mass[i] * p.force(i) + g));
-      const bool escaped = bad < n && drum && is_finite(p.position(i)) && outside_drum(*drum, p.x[i], p.y[i], p.z[i]);
-      report_fault(model, s, i, bad < n ? (escaped ? Fault::escaped : Fault::jump) : Fault::deep_overlap, v0);
-    }
+    advance_clock(k, c, max_move2);
+    check_step(k, c, bad, deep);
   }
 }
 
