@@ -1,5 +1,6 @@
 #include "io/csv_recorder.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 
@@ -12,9 +13,7 @@ CsvRecorder::CsvRecorder(const std::string& dir, std::vector<int32_t> particles,
                          std::vector<std::array<int32_t, 2>> wall_contacts, const State& state,
                          const int64_t* resume_at)
     : particles_(std::move(particles)), contacts_(std::move(contacts)), wall_contacts_(std::move(wall_contacts)) {
-  const Particles& p = state.particles;
-  index_of_id_.assign(p.size(), -1);
-  for (size_t i = 0; i < p.size(); ++i) index_of_id_[p.id[i]] = static_cast<int32_t>(i);
+  update_indices(state.particles);
   if (!particles_.empty())
     particles_file_ = CsvFile(dir + "/particles.csv",
                                "time_s,particle,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,wx_rad_s,wy_rad_s,wz_rad_s,"
@@ -32,6 +31,11 @@ CsvRecorder::CsvRecorder(const std::string& dir, std::vector<int32_t> particles,
                            resume_at ? resume_at[2] : -1);
 }
 
+void CsvRecorder::update_indices(const Particles& p) {
+  index_of_id_.assign(p.size(), -1);
+  for (size_t i = 0; i < p.size(); ++i) index_of_id_[p.id[i]] = static_cast<int32_t>(i);
+}
+
 void CsvRecorder::offsets(int64_t out[3]) {
   out[0] = particles_file_.flush_and_tell();
   out[1] = contacts_file_.flush_and_tell();
@@ -40,6 +44,15 @@ void CsvRecorder::offsets(int64_t out[3]) {
 
 void CsvRecorder::write(const Model& model, const State& s) {
   const Particles& p = s.particles;
+  // A re-sort renumbers the particles: the map is checked on the recorded ones.
+  const auto current = [&](int32_t id) {
+    const int32_t i = index_of_id_[id];
+    return static_cast<size_t>(i) < p.size() && p.id[i] == id;
+  };
+  bool fresh = std::all_of(particles_.begin(), particles_.end(), current);
+  for (const auto& c : contacts_) fresh = fresh && current(c[0]) && current(c[1]);
+  for (const auto& c : wall_contacts_) fresh = fresh && current(c[0]);
+  if (!fresh) update_indices(p);
   const double t = s.time;
   // Every column of a row is of the row's instant t (sim/contact_forces.hpp).
   const ContactEvaluator at(model, s);

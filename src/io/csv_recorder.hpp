@@ -37,7 +37,9 @@ class CsvRecorder {
  private:
   std::vector<int32_t> particles_;
   std::vector<std::array<int32_t, 2>> contacts_, wall_contacts_;
-  std::vector<int32_t> index_of_id_;  // particle id -> array index (fixed after prepare)
+  // The particles' indices now, renumbered after a re-sort (neighbor/resort.hpp).
+  void update_indices(const Particles& p);
+  std::vector<int32_t> index_of_id_;  // particle id -> array index (as of the last update_indices)
   CsvFile particles_file_, contacts_file_, walls_file_;
 };
 

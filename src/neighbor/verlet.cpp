@@ -178,25 +178,37 @@ void carry_open_contacts(PairList& L, int64_t n) {
 
 }  // namespace
 
-void sort_particles_by_cell(const Model& model, Particles& p) {
-  if (p.size() < 2) return;
+std::vector<int32_t> cell_order(const Model& model, const Particles& p) {
+  const size_t n = p.size();
+  std::vector<int32_t> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  if (n < 2) return order;
   const CellGrid g = make_grid(model, p, 2.0 * max_radius(p) + model.skin);
   // Axes by cell count, most cells outermost: a cell's 26 neighbours then
   // lie within (count of the two other axes) cells of it in this order.
   std::array<int, 3> axes{0, 1, 2};
   std::stable_sort(axes.begin(), axes.end(), [&](int a, int b) { return g.count[a] > g.count[b]; });
+  const Domain& d = model.domain;
   const std::array<const std::vector<double>*, 3> pos{&p.x, &p.y, &p.z};
-  const size_t n = p.size();
+  const std::array<double, 3> lo{d.lower.x, d.lower.y, d.lower.z}, len{d.length().x, d.length().y, d.length().z};
   std::vector<int64_t> key(n);
   for (size_t i = 0; i < n; ++i) {
     int64_t k = 0;
-    for (int a : axes) k = k * g.count[a] + g.coord(a, (*pos[a])[i]);
+    for (int a : axes) {
+      double v = (*pos[a])[i];
+      if (d.periodic[a]) v -= len[a] * std::floor((v - lo[a]) / len[a]);  // as the build wraps it
+      k = k * g.count[a] + g.coord(a, v);
+    }
     key[i] = k;
   }
-  std::vector<int32_t> order(n);
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](int32_t a, int32_t b) { return key[a] < key[b]; });
-  p.permute(order);
+  std::sort(order.begin(), order.end(),
+            [&](int32_t a, int32_t b) { return key[a] < key[b] || (key[a] == key[b] && p.id[a] < p.id[b]); });
+  return order;
+}
+
+void sort_particles_by_cell(const Model& model, Particles& p) {
+  if (p.size() < 2) return;
+  p.permute(cell_order(model, p));
 }
 
 void refresh_pair_index(PairList& L, size_t n) {

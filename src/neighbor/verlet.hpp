@@ -4,6 +4,9 @@
 // linear in N. The list is rebuilt when any particle has moved more than
 // half the skin since the last build; contact history is carried across.
 #pragma once
+#include <cstdint>
+#include <vector>
+
 #include "model/model.hpp"
 #include "state/pair_list.hpp"
 #include "state/particles.hpp"
@@ -16,11 +19,18 @@ namespace drumdem {
 // in parallel; no allocation once the scratch has grown.
 void build_pair_list(const Model& model, Particles& particles, PairList& pairs);
 
-// Reorder particles along the cell grid (better cache use in the pair loop):
-// lexicographic in cell coordinates with the axis of most cells outermost,
-// so the particles a cell's neighbours hold lie within a short index window.
-// Only before the first build: it invalidates the pair list. Ids are kept in
-// particles.id.
+// The cell order of the particles: new particle k is old particle order[k].
+// Lexicographic in the coordinates of the cells of the list's grid (2 R_max
+// + skin), the axis of most cells outermost, so the particles a cell's
+// neighbours hold lie within a short index window (better cache use in the
+// pair loop); ties by id, so the order depends on the positions and ids
+// alone. Periodic coordinates are folded into the box for the key (the
+// positions are not changed).
+std::vector<int32_t> cell_order(const Model& model, const Particles& particles);
+
+// Reorder particles in cell order. Only before the first build: it
+// invalidates the pair list (during a run, neighbor/resort.hpp renumbers the
+// whole state). Ids are kept in particles.id.
 void sort_particles_by_cell(const Model& model, Particles& particles);
 
 // Rebuild what build_pair_list() derives from start/partner/history — the
