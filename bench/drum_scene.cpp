@@ -170,6 +170,7 @@ BedBenchResult time_turning_drum(SettledDrum& d, const DrumBenchOptions& o) {
   Model& model = d.turning;
   State& s = d.state;
   override_laws(model, o.normal, o.tangential);
+  if (o.sort_interval >= 0) model.sort_interval = o.sort_interval;
   if (!o.lammps_data.empty()) write_lammps_data(model, s, o.lammps_data);
   if (std::getenv("DRUMDEM_BENCH_VERBOSE")) {  // describe the settled bed on stderr
     double cy = 0, cz = 0;

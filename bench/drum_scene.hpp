@@ -23,6 +23,7 @@ struct DrumBenchOptions {
   int threads = 1;
   int64_t steps = 1000;     // timed steps
   int64_t spin_steps = -1;  // untimed turning steps before the timed ones (-1: kDefaultSpinSteps)
+  int64_t sort_interval = -1;  // list builds between re-sorts, 0 never (-1: the scenario's, neighbor/resort.hpp)
   std::string normal;       // override every pair's normal law after the settle ("": keep)
   std::string tangential;   // override every pair's tangential law after the settle ("": keep)
   std::string lammps_data;  // write the settled state as a LAMMPS data file here (bench/lammps_export.hpp)

@@ -12,7 +12,7 @@ target_link_libraries(drumdem_state PUBLIC drumdem_core)
 add_library(drumdem_contact STATIC contact/law_registry.cpp contact/pair_driver.cpp)
 target_link_libraries(drumdem_contact PUBLIC drumdem_model drumdem_state fmt::fmt)
 
-add_library(drumdem_neighbor STATIC neighbor/verlet.cpp)
+add_library(drumdem_neighbor STATIC neighbor/verlet.cpp neighbor/resort.cpp)
 target_link_libraries(drumdem_neighbor PUBLIC drumdem_contact OpenMP::OpenMP_CXX)
 
 add_subdirectory(boundary)

@@ -59,8 +59,9 @@ int bench_command(const BenchOptions& o) {
   if (o.steps < 1) throw Error("bench: --steps must be >= 1");
   const std::vector<int> threads = o.threads > 0 ? std::vector<int>{o.threads} : std::vector<int>{1, 2};
   if (o.bench_case == "bed") {
-    if (!o.normal.empty() || !o.tangential.empty() || !o.lammps_data.empty() || o.spin_steps >= 0)
-      throw Error("bench: --normal, --tangential, --lammps-data and --spin-steps need a drum --case");
+    if (!o.normal.empty() || !o.tangential.empty() || !o.lammps_data.empty() || o.spin_steps >= 0 ||
+        o.sort_interval >= 0)
+      throw Error("bench: --normal, --tangential, --lammps-data, --spin-steps and --sort-interval need a drum --case");
     if (!o.json)
       fmt::print(
           "settled bed of spheres (thesis Table 3.6 sizes, E = 3 GPa, Thornton + Mindlin-Deresiewicz) on a "
@@ -75,6 +76,7 @@ int bench_command(const BenchOptions& o) {
     d.threads = t;
     d.steps = o.steps;
     d.spin_steps = o.spin_steps;
+    d.sort_interval = o.sort_interval;
     d.normal = o.normal;
     d.tangential = o.tangential;
     d.lammps_data = o.lammps_data;

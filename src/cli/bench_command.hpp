@@ -11,6 +11,7 @@ struct BenchOptions {
   int particles = 50000;
   int steps = 1000;
   int64_t spin_steps = -1;  // drum cases: untimed turning steps first (-1: the default)
+  int64_t sort_interval = -1;  // drum cases: list builds between re-sorts, 0 never (-1: the scenario's)
   bool json = false;
   std::string bench_case = "bed";      // bed, large-drum, or a drum scenario, e.g. cascading-3d
   std::string slice = "cascading-3d";  // large-drum: the scenario whose settled slice is laid end to end

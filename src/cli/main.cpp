@@ -55,6 +55,8 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("--slice", bench.slice, "large-drum: the drum scenario whose settled slice is laid end to end")
       ->capture_default_str();
   bench_cmd->add_option("--spin-steps", bench.spin_steps, "drum cases: untimed steps turning before the timed ones");
+  bench_cmd->add_option("--sort-interval", bench.sort_interval,
+                        "drum cases: re-sort the particles every N list builds, 0 never (default: the scenario's)");
   bench_cmd->add_option("--normal", bench.normal, "drum cases: every pair's normal law instead (e.g. hertz)");
   bench_cmd->add_option("--tangential", bench.tangential,
                         "drum cases: every pair's tangential law instead (e.g. mindlin_no_slip)");

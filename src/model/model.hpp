@@ -41,6 +41,10 @@ struct Model {
   double global_damping_start = 0.0;  // s of stage time: global damping acts in [start, end)
   double global_damping_end = 1e300;  // s of stage time
   double skin = 0.0;            // Verlet skin, m
+  // Re-sort the particles along the cell grid before every sort_interval-th
+  // list build (neighbor/resort.hpp); 0: never. Off in a model built in
+  // code; the scenario loader's default is [simulation] sort_interval's.
+  int64_t sort_interval = 0;
 
   const PairParams& pair(int material_a, int material_b) const {
     return pair_params[static_cast<size_t>(material_a) * materials.size() + static_cast<size_t>(material_b)];

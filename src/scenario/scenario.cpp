@@ -13,6 +13,7 @@
 
 #include "core/error.hpp"
 #include "model/time_step.hpp"
+#include "neighbor/resort.hpp"
 #include "neighbor/verlet.hpp"
 #include "io/checkpoint.hpp"
 #include "io/run_directory.hpp"
@@ -424,7 +425,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file, State*
   const auto sim = root.table("simulation");
   if (!sim) root.fail("simulation", "is required: a [simulation] table");
   sim->allow_only({"dimension", "duration", "time_step", "time_step_fraction", "allow_supercritical_time_step",
-                   "gravity", "global_damping", "skin"});
+                   "gravity", "global_damping", "skin", "sort_interval"});
   m.dimension = static_cast<int>(sim->integer("dimension", 3));
   if (m.dimension != 2 && m.dimension != 3) sim->fail("dimension", "must be 2 or 3");
   m.gravity = sim->vec3("gravity", {0.0, -9.81, 0.0});
@@ -490,6 +491,10 @@ Scenario parse_scenario(const std::string& text, const std::string& file, State*
                           "thesis A.48); lower it or set allow_supercritical_time_step = true",
                           m.time_step, sc.critical_time_step));
   m.skin = sim->has("skin") ? sim->positive("skin") : 0.2 * r_min;
+  // Re-sorting along the cell grid (neighbor/resort.hpp): by default every
+  // kSortInterval-th build, for a bed too large for the cache.
+  m.sort_interval = sim->integer("sort_interval", p.size() >= kSortParticles ? kSortInterval : 0);
+  if (m.sort_interval < 0) sim->fail("sort_interval", "must be >= 0 (list builds between re-sorts; 0: never)");
 
   OutputSpec output;
   if (const auto out = root.table("output")) {

@@ -13,6 +13,7 @@
 #include "core/threads.hpp"
 #include "core/error.hpp"
 #include "core/periodic.hpp"
+#include "neighbor/resort.hpp"
 #include "neighbor/verlet.hpp"
 #include "sim/diagnosis.hpp"
 #include "sim/drum_slots.hpp"
@@ -480,6 +481,7 @@ void advance(const Model& model, State& s, int64_t steps) {
     s.timing.integration += (t2 - t_pairs_done) - t_gather - t_walls;
     advance_clock(k, c, max_move2);
     check_step(k, c, bad, deep);
+    resort_if_due(model, s);  // a stale list: renumber in cell order before every sort_interval-th build
   }
 }
 

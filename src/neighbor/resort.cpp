@@ -1,0 +1,188 @@
+#include "neighbor/resort.hpp"
+
+#include <algorithm>
+#include <numeric>
+#include <utility>
+
+namespace drumdem {
+namespace {
+
+// v[k] = old v[order[k]] for each block of n entries ([block * n + i] arrays).
+template <class T>
+void permute_blocks(std::vector<T>& v, const std::vector<int32_t>& order) {
+  const size_t n = order.size();
+  if (n == 0 || v.empty()) return;
+  std::vector<T> block(n);
+  for (size_t first = 0; first + n <= v.size(); first += n) {
+    for (size_t k = 0; k < n; ++k) block[k] = v[first + order[k]];
+    std::copy(block.begin(), block.end(), v.begin() + static_cast<int64_t>(first));
+  }
+}
+
+// The drum's slots renumbered in the new particle order (the order
+// sim/drum_slots.cpp gives them, which a checkpoint checks), each kept
+// particle's histories and flags moved with it.
+void permute_drum_slots(State& s, const std::vector<int32_t>& order) {
+  const size_t n = order.size();
+  if (s.drum_slot.size() != n) return;  // no drum (advance keeps one slot entry a particle with a drum)
+  const size_t kept =
+      static_cast<size_t>(std::count_if(s.drum_slot.begin(), s.drum_slot.end(), [](int32_t k) { return k >= 0; }));
+  if (kept == 0) return;
+  const size_t m = s.drum_history.size() / kept;  // histories a particle keeps (3, or 6 with a shape)
+  std::vector<ContactHistory>& history = s.drum_history_next;
+  std::vector<uint8_t>& active = s.drum_active_next;
+  history.clear();
+  active.clear();
+  const bool flags = s.drum_active.size() == s.drum_history.size();
+  std::vector<int32_t> slot(n, -1);
+  int32_t next = 0;
+  for (size_t k = 0; k < n; ++k) {
+    const int32_t old = s.drum_slot[order[k]];
+    if (old < 0) continue;
+    slot[k] = next++;
+    for (size_t c = 0; c < m; ++c) {
+      history.push_back(s.drum_history[m * static_cast<size_t>(old) + c]);
+      if (flags) active.push_back(s.drum_active[m * static_cast<size_t>(old) + c]);
+    }
+  }
+  std::swap(s.drum_slot, slot);
+  std::swap(s.drum_history, history);
+  if (flags) std::swap(s.drum_active, active);
+}
+
+void permute_wetting(Wetting& w, const std::vector<int32_t>& order) {
+  if (w.empty()) return;
+  permute_blocks(w.spray_time, order);
+  permute_blocks(w.dry_time, order);
+  permute_blocks(w.zone_energy, order);
+  permute_blocks(w.spray, order);
+  permute_blocks(w.inside, order);
+  permute_blocks(w.residence, order);  // [k * N + i]
+  permute_blocks(w.passes, order);
+}
+
+// Each bond's pair renamed (i < j), the list sorted by (i, j) again
+// (granulation/bonds.hpp). A bond's quantities do not depend on which of its
+// particles comes first.
+void permute_bonds(std::vector<Bond>& bonds, const std::vector<int32_t>& inverse) {
+  for (Bond& b : bonds) {
+    const int32_t i = inverse[b.i], j = inverse[b.j];
+    b.i = std::min(i, j);
+    b.j = std::max(i, j);
+  }
+  std::sort(bonds.begin(), bonds.end(),
+            [](const Bond& a, const Bond& b) { return a.i < b.i || (a.i == b.i && a.j < b.j); });
+}
+
+}  // namespace
+
+ContactHistory mirrored(const ContactHistory& h) {
+  ContactHistory m = h;
+  for (int a = 0; a < 3; ++a) {
+    m.tangential[a] = -h.tangential[a];
+    m.direction[a] = -h.direction[a];
+    m.rolling[a] = -h.rolling[a];
+  }
+  return m;
+}
+
+PairOutput mirrored(const PairOutput& o) {
+  // The moment -n x T keeps its sign (n and T both turn round); force and
+  // rolling torque are on the first body.
+  return {-1.0 * o.force, o.moment, -1.0 * o.rolling};
+}
+
+void permute_pair_list(PairList& L, const std::vector<int32_t>& order, const std::vector<int32_t>& inverse) {
+  const int64_t n = static_cast<int64_t>(order.size());
+  if (static_cast<int64_t>(L.start.size()) != n + 1) return;  // never built: nothing to carry
+  const bool outputs = L.output.size() == L.partner.size();
+  // 1. The open contacts to the front, in old slot order (a slot moves only
+  //    down), renamed and mirrored where the renaming reverses the pair.
+  std::vector<int32_t> owner, partner;  // new names, i < j
+  int64_t m = 0;
+  for (int64_t i = 0; i < n; ++i)
+    for (int64_t s = L.start[i]; s < L.start[i + 1]; ++s) {
+      if (L.history[s].max_overlap == 0.0) continue;
+      int32_t a = inverse[i], b = inverse[L.partner[s]];
+      ContactHistory h = L.history[s];
+      PairOutput o = outputs ? L.output[s] : PairOutput{};
+      if (a > b) {
+        std::swap(a, b);
+        h = mirrored(h);
+        o = mirrored(o);
+      }
+      L.history[m] = h;
+      if (outputs) L.output[m] = o;
+      owner.push_back(a);
+      partner.push_back(b);
+      ++m;
+    }
+  // 2. Their new slots: by owner (a counting sort), then by partner within
+  //    an owner (a handful each: insertion sort). Pairs are unique, so the
+  //    order does not depend on the order they were found in.
+  std::vector<int64_t>& start = L.next_start;
+  start.assign(static_cast<size_t>(n) + 1, 0);
+  for (int64_t c = 0; c < m; ++c) ++start[owner[c] + 1];
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  std::vector<int64_t>& cursor = L.carry_start;  // rebuild scratch
+  cursor.assign(start.begin(), start.end() - 1);
+  std::vector<int32_t> by_slot(static_cast<size_t>(m));  // compacted entry in each new slot
+  for (int64_t c = 0; c < m; ++c) by_slot[cursor[owner[c]]++] = static_cast<int32_t>(c);
+  for (int64_t a = 0; a < n; ++a)
+    for (int64_t k = start[a] + 1; k < start[a + 1]; ++k)
+      for (int64_t l = k; l > start[a] && partner[by_slot[l - 1]] > partner[by_slot[l]]; --l)
+        std::swap(by_slot[l - 1], by_slot[l]);
+  // 3. Move history and output into their slots in place, cycle by cycle:
+  //    target[c] is the new slot of the entry now at c.
+  std::vector<int32_t>& target = owner;  // owner is done with
+  for (int64_t k = 0; k < m; ++k) target[by_slot[k]] = static_cast<int32_t>(k);
+  L.partner.resize(static_cast<size_t>(m));
+  for (int64_t k = 0; k < m; ++k) L.partner[k] = partner[by_slot[k]];
+  for (int64_t c = 0; c < m; ++c)
+    while (target[c] != c) {
+      const int32_t t = target[c];
+      std::swap(L.history[c], L.history[t]);
+      if (outputs) std::swap(L.output[c], L.output[t]);
+      std::swap(target[c], target[t]);
+    }
+  L.history.resize(static_cast<size_t>(m));
+  if (outputs)
+    L.output.resize(static_cast<size_t>(m));
+  else
+    L.output.assign(static_cast<size_t>(m), PairOutput{});
+  std::swap(L.start, start);
+  auto follow = [&](std::vector<double>& v) {
+    if (v.size() != static_cast<size_t>(n)) return;
+    std::vector<double> old = v;
+    for (int64_t k = 0; k < n; ++k) v[k] = old[order[k]];
+  };
+  follow(L.x0);
+  follow(L.y0);
+  follow(L.z0);
+  refresh_pair_index(L, static_cast<size_t>(n));  // the reverse index; every kept slot is open
+}
+
+void permute_state(State& s, const std::vector<int32_t>& order) {
+  const size_t n = order.size();
+  std::vector<int32_t> inverse(n);
+  for (size_t k = 0; k < n; ++k) inverse[order[k]] = static_cast<int32_t>(k);
+  s.particles.permute(order);
+  permute_pair_list(s.pairs, order, inverse);
+  permute_blocks(s.wall_history, order);  // [wall * N + particle]
+  permute_blocks(s.wall_active, order);
+  permute_drum_slots(s, order);
+  if (s.drum_load.size() == n) permute_blocks(s.drum_load, order);
+  permute_wetting(s.wetting, order);
+  permute_bonds(s.bonds, inverse);
+}
+
+bool resort_if_due(const Model& model, State& s) {
+  const int64_t builds = s.pairs.builds;
+  if (model.sort_interval <= 0 || !s.pair_list_stale || builds == 0 || builds % model.sort_interval != 0 ||
+      s.particles.size() < 2)
+    return false;
+  permute_state(s, cell_order(model, s.particles));
+  return true;
+}
+
+}  // namespace drumdem
