@@ -23,3 +23,6 @@ target_link_libraries(drumdem_wet_vs_dry PRIVATE drumdem_scenes)
 # A wet turning granulator bed (a run's checkpoint) against the same bed dry (bench/granulator_wet_vs_dry.sh).
 add_executable(drumdem_granulator_wet_vs_dry granulator_wet_vs_dry.cpp)
 target_link_libraries(drumdem_granulator_wet_vs_dry PRIVATE drumdem_scenario drumdem_granulation)
+# The settled drum in the order its settle left against cell order (bench/resort_cost.sh).
+add_executable(drumdem_resort_cost resort_cost.cpp)
+target_link_libraries(drumdem_resort_cost PRIVATE drumdem_drum_scene)
