@@ -193,8 +193,10 @@ BedBenchResult time_turning_drum(SettledDrum& d, const DrumBenchOptions& o) {
     model.sprays.clear();
   }
   const auto step = [&](int64_t k) {
-    if (o.wet) advance_granulation(model, s, k, nullptr);
-    else advance(model, s, k);
+    if (o.wet)
+      advance_granulation(model, s, k, nullptr);
+    else
+      advance(model, s, k);
   };
   const auto t0 = std::chrono::steady_clock::now();
   const int64_t spin = o.spin_steps >= 0 ? o.spin_steps : kDefaultSpinSteps;
@@ -263,18 +265,54 @@ InfoProbe info_probe(const std::string& file, bool settle) {
   return p;
 }
 
-double probe_rate(const InfoProbe& probe, int64_t steps, int64_t& done, std::string& error) {
+double probe_rate(const InfoProbe& probe, int64_t steps, int64_t& done, std::string& error, bool wet) {
   State s = probe.state;
+  Model model = probe.model;
+  for (Spray& sp : model.sprays) {
+    sp.start = s.time;
+    sp.stop = INFINITY;
+  }
+  const auto step = [&](int64_t k) {
+    if (wet && !model.sprays.empty())
+      advance_granulation(model, s, k, nullptr);
+    else
+      advance(model, s, k);
+  };
+  // A tenth of the steps first, untimed: the first step builds the list and
+  // starts the threads, and the copy's pages are touched for the first time.
+  const int64_t warm = std::max<int64_t>(1, steps / 10);
+  done = 0;
+  try {
+    step(warm);
+  } catch (const Error& e) {
+    error = e.what();
+    return 0.0;
+  }
   const int64_t step0 = s.step;
   const auto t0 = std::chrono::steady_clock::now();
   try {
-    advance(probe.model, s, steps);
+    step(steps);
   } catch (const Error& e) {
     error = e.what();
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   done = s.step - step0;
   return done > 0 && seconds > 0 ? double(s.particles.size()) * double(done) / seconds : 0.0;
+}
+
+int64_t spray_steps(const Scenario& sc) {
+  int64_t wet = 0;
+  double t = sc.state.time;
+  for (const StageSpec& st : sc.stages) {
+    const double dt = st.model.time_step;
+    if (!st.model.sprays.empty())
+      for (int64_t k = 0; k < st.steps; ++k) {
+        const double tk = t + double(k) * dt;  // a step is wet if a spray is on at its start
+        wet += std::any_of(st.model.sprays.begin(), st.model.sprays.end(), [&](const Spray& sp) { return sp.on(tk); });
+      }
+    t += double(st.steps) * dt;
+  }
+  return wet;
 }
 
 double run_seconds_at(int64_t steps, size_t n, double rate) {

@@ -15,6 +15,7 @@
 
 #include "bench/scenes.hpp"
 #include "model/model.hpp"
+#include "scenario/scenario.hpp"
 #include "state/state.hpp"
 
 namespace drumdem {
@@ -64,9 +65,16 @@ struct InfoProbe {
 };
 InfoProbe info_probe(const std::string& file, bool settle);
 
-// Time `steps` steps of the probe (on a copy of its state): particle-steps/s.
-// Sets `error` (and returns the rate so far) if the steps fail.
-double probe_rate(const InfoProbe& probe, int64_t steps, int64_t& done, std::string& error);
+// Time `steps` steps of the probe (on a copy of its state, after a tenth as
+// many untimed): particle-steps/s.
+// Sets `error` (and returns the rate so far) if the steps fail. `wet`: the
+// granulation step with the model's sprays on from the probe's instant
+// (wetting, bonds and the JKR reach every step, as `bench --case` wet).
+double probe_rate(const InfoProbe& probe, int64_t steps, int64_t& done, std::string& error, bool wet = false);
+
+// How many of the scenario's steps run with a spray on (the granulation
+// step), the stages run end to end from the initial state's time.
+int64_t spray_steps(const Scenario& sc);
 
 // Seconds `steps` steps of n particles take at `rate` particle-steps/s (0 if
 // rate is not positive).

@@ -52,7 +52,14 @@ int info_command(const std::string& file, bool json, int threads, bool settle) {
   std::string trial_failed;
   int64_t trial_steps = 0;
   const double rate = probe_rate(probe, trial, trial_steps, trial_failed);
-  const double expected = run_seconds_at(sc.total_steps(), n, rate);
+  // Steps with a spray on run the granulation step (wetting, bonds, the JKR
+  // reach): timed on their own, on the same bed with the sprays on.
+  const int64_t wet_steps = spray_steps(sc);
+  int64_t wet_trial_steps = 0;
+  const double wet_rate =
+      wet_steps > 0 && trial_failed.empty() ? probe_rate(probe, trial, wet_trial_steps, trial_failed, true) : 0.0;
+  const double expected =
+      run_seconds_at(sc.total_steps() - wet_steps, n, rate) + run_seconds_at(wet_steps, n, wet_rate);
   const ContactCount contacts = count_contacts(probe.model, probe.state);
   int64_t drum_contacts = 0;
   for (uint8_t a : probe.state.drum_active) drum_contacts += a;
@@ -80,11 +87,12 @@ int info_command(const std::string& file, bool json, int threads, bool settle) {
         "\"critical_time_step_s\": {}, \"time_step_s\": {}, \"steps\": {}, \"revolutions\": {}, "
         "\"expected_run_time_s\": {}, \"expected_run_time_is_lower_bound\": {}, \"estimate_basis\": {}, "
         "\"estimate_on_settled_bed\": {}, \"measured_particle_steps_per_second\": {}, \"trial_steps\": {}, "
-        "\"trial_contacts_per_particle\": {}, \"threads\": {}, \"trial_error\": {}}}\n",
+        "\"trial_contacts_per_particle\": {}, \"spray_steps\": {}, \"measured_wet_particle_steps_per_second\": {}, "
+        "\"threads\": {}, \"trial_error\": {}}}\n",
         str(sc.file), n, m.dimension, sc.stages.size(), num(speed), num(froude), num(omega_c),
         num(omega_c > 0 ? speed / omega_c : 0.0), num(sc.critical_time_step), num(m.time_step), sc.total_steps(),
         num(revolutions), num(expected), loose, str(probe.basis), probe.settled, num(rate), trial_steps,
-        num(trial_contacts), omp_get_max_threads(), str(trial_failed));
+        num(trial_contacts), wet_steps, num(wet_rate), omp_get_max_threads(), str(trial_failed));
     return 0;
   }
   fmt::print("scenario        {}\n", sc.file);
@@ -106,9 +114,14 @@ int info_command(const std::string& file, bool json, int threads, bool settle) {
   fmt::print(
       "expected time   {}{:.0f} s ({:.2g} h) on {} thread(s): {} steps x {} particles at {:.3g} "
       "particle-steps/s\n",
-      loose ? "at least " : "", expected, expected / 3600.0, omp_get_max_threads(), sc.total_steps(), n, rate);
+      loose ? "at least " : "", expected, expected / 3600.0, omp_get_max_threads(), sc.total_steps() - wet_steps, n,
+      rate);
   fmt::print("                measured over {} steps on {}, {:.2f} contacts/particle\n", trial_steps, probe.basis,
              trial_contacts);
+  if (wet_steps > 0)
+    fmt::print(
+        "                {} steps with a spray on at {:.3g} particle-steps/s (the granulation step, sprays on)\n",
+        wet_steps, wet_rate);
   fmt::print("threads wait    {}\n", omp_wait_description());
   if (!trial_failed.empty()) fmt::print("WARNING         the quick trial run failed: {}\n", trial_failed);
   return 0;

@@ -157,6 +157,25 @@ TEST(InfoEstimate, RunTimeFromAMeasuredRate) {
   EXPECT_EQ(run_seconds_at(1000, 50000, 0.0), 0.0);  // no rate measured: no estimate
 }
 
+TEST(InfoEstimate, CountsTheStepsWithASprayOn) {
+  // A spray on in [3e-5, 7e-5) s of the capped drum's one stage (1e-4 s):
+  // the steps k with 3e-5 <= k dt < 7e-5; none before it comes on; every
+  // step when it is on from the start and never stops.
+  const auto with_window = [](const std::string& window) {
+    return parse_scenario(test::wet_capped_drum(test::edited(test::table62_spray, "start = 0.4", window)), "wet.toml");
+  };
+  const Scenario windowed = with_window("start = 3.0e-5\nstop = 7.0e-5");
+  const double dt = windowed.stages[0].model.time_step;
+  const int64_t steps = windowed.stages[0].steps;
+  int64_t expected = 0;
+  for (int64_t k = 0; k < steps; ++k) expected += k * dt >= 3.0e-5 && k * dt < 7.0e-5;
+  EXPECT_NEAR(double(expected), 4.0e-5 / dt, 1.0);  // the window's length in steps
+  EXPECT_EQ(spray_steps(windowed), expected);
+  EXPECT_EQ(spray_steps(with_window("start = 0.4")), 0);
+  EXPECT_EQ(spray_steps(with_window("start = 0.0")), steps);
+  EXPECT_EQ(spray_steps(parse_scenario(test::capped_drum, "dry.toml")), 0);
+}
+
 TEST(InfoEstimate, ProbesTheSettledBedOnceItIsCached) {
   const fs::path dir = scratch("info");
   setenv("DRUMDEM_SCENE_CACHE", (dir / "cache").c_str(), 1);
@@ -179,6 +198,8 @@ TEST(InfoEstimate, ProbesTheSettledBedOnceItIsCached) {
   EXPECT_GT(probe_rate(again, 20, done, error), 0.0);
   EXPECT_EQ(done, 20);
   EXPECT_TRUE(error.empty()) << error;
+  EXPECT_GT(probe_rate(again, 20, done, error, true), 0.0);  // no sprays: the plain step
+  EXPECT_EQ(done, 20);
   unsetenv("DRUMDEM_SCENE_CACHE");
 }
 
