@@ -46,9 +46,10 @@ int info_command(const std::string& file, bool json, int threads, bool settle) {
   const double froude = m.drum && g > 0 ? froude_number(radius, speed, g) : 0.0;
   const double omega_c = m.drum && g > 0 ? critical_speed(g, 2.0 * radius, sc.mean_diameter) : 0.0;
   // The rate of this machine on the bed the run turns (bench/drum_scene.hpp:
-  // info_probe): about 4e6 particle-steps, timed on a copy.
+  // info_probe): about 1e7 particle-steps (a second or two), timed on a copy:
+  // shorter probes varied by up to 50 % on a loaded machine.
   const InfoProbe probe = info_probe(file, settle);
-  const int64_t trial = std::clamp<int64_t>(int64_t(4e6 / double(std::max<size_t>(n, 1))), 5, 4000);
+  const int64_t trial = std::clamp<int64_t>(int64_t(1e7 / double(std::max<size_t>(n, 1))), 5, 10000);
   std::string trial_failed;
   int64_t trial_steps = 0;
   const double rate = probe_rate(probe, trial, trial_steps, trial_failed);
