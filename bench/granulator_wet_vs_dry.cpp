@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
       for (size_t i = 0; i < s.particles.size(); ++i)
         for (int64_t sl = s.pairs.start[i]; sl < s.pairs.start[i + 1]; ++sl) {
           const PairParams& p = m.pair(s.particles.material[i], s.particles.material[s.pairs.partner[sl]]);
-          if (has_surface_energy(p) && s.pairs.active[sl]) s.pairs.history[sl].surface_energy = p.surface_energy;
+          if (has_surface_energy(p) && s.pairs.open(sl)) s.pairs.history_of(sl).surface_energy = p.surface_energy;
         }
       // The list rebuilt with this model's reach, the histories as its laws keep them.
       adopt(m, s);
@@ -67,8 +67,7 @@ int main(int argc, char** argv) {
     const auto t0 = std::chrono::steady_clock::now();
     advance_granulation(m, s, steps, nullptr);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    int64_t open = 0;
-    for (uint8_t a : s.pairs.active) open += a;
+    const auto open = static_cast<int64_t>(s.pairs.open_contacts());
     std::printf(
         "%s: %zu particles at t = %.4f s, %d steps, %.3g s, %.3g particle-steps/s, %lld open pair contacts, "
         "%zu bonds (checkpoint: %zu), %lld rebuilds\n",

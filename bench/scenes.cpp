@@ -175,8 +175,7 @@ SceneData capture(const State& s) {
   const int64_t n = static_cast<int64_t>(p.size());
   for (int64_t i = 0; i < n; ++i)
     for (int64_t sl = s.pairs.start[i]; sl < s.pairs.start[i + 1]; ++sl)
-      if (s.pairs.history[sl].max_overlap != 0.0)
-        d.pairs.push_back({p.id[i], p.id[s.pairs.partner[sl]], s.pairs.history[sl]});
+      if (s.pairs.open(sl)) d.pairs.push_back({p.id[i], p.id[s.pairs.partner[sl]], s.pairs.history_of(sl)});
   return d;
 }
 
@@ -202,11 +201,15 @@ State restore(const Model& model, const SceneData& d) {
       fresh.wall_history[k] = d.wall[w * n + i];
       fresh.wall_active[k] = d.wall[w * n + i].max_overlap != 0.0;
     }
-  for (const PairRecord& r : d.pairs) {
-    const int64_t sl = fresh.pairs.find(index.at(r.id_i), index.at(r.id_j));
-    if (sl >= 0) fresh.pairs.history[sl] = r.history;
+  std::vector<int64_t> record(fresh.pairs.slots(), -1);  // the store in slot order, as a rebuild leaves it
+  for (size_t k = 0; k < d.pairs.size(); ++k) {
+    const int64_t sl = fresh.pairs.find(index.at(d.pairs[k].id_i), index.at(d.pairs[k].id_j));
+    if (sl >= 0) record[sl] = static_cast<int64_t>(k);
   }
-  refresh_pair_index(fresh.pairs, n);  // active flags from the history just set
+  fresh.pairs.history.reserve(1 + d.pairs.size());
+  fresh.pairs.output.reserve(1 + d.pairs.size());
+  for (size_t sl = 0; sl < record.size(); ++sl)
+    if (record[sl] >= 0) fresh.pairs.open_contact(sl, d.pairs[record[sl]].history);
   return fresh;
 }
 

@@ -47,16 +47,14 @@ int main(int argc, char** argv) {
   }
   State s = b.state;
   // Fresh histories: every contact forms again under the chosen laws.
-  for (auto& h : s.pairs.history) h = ContactHistory{};
-  for (auto& o : s.pairs.output) o = PairOutput{};
+  s.pairs.close_all();
   for (auto& h : s.wall_history) h = ContactHistory{};
   adopt(m, s);
   advance(m, s, 1);  // contacts form
   const auto t0 = std::chrono::steady_clock::now();
   advance(m, s, steps);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  int64_t open = 0;
-  for (uint8_t a : s.pairs.active) open += a;
+  const auto open = static_cast<int64_t>(s.pairs.open_contacts());
   std::printf("%s: %d particles, %d steps, %.3g s, %.3g particle-steps/s, %lld open pair contacts, %lld rebuilds\n",
               laws.c_str(), n, steps, seconds, n * double(steps) / seconds, static_cast<long long>(open),
               static_cast<long long>(s.pairs.builds));

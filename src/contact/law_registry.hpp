@@ -170,7 +170,7 @@ template <class NL>
 
 // Whether the contacts of pair p carry their own surface energy
 // (ContactHistory::surface_energy, JKR). A pass over the open contacts (a
-// PairList slot with active[slot] = 1, a wall or drum history with its
+// PairList slot that names an open contact, a wall or drum history with its
 // active flag) may read and rewrite it between steps, as granulation bonds
 // do; the value must stay within [0, p.max_surface_energy], which the model
 // builder raises to the largest energy it will write (the neighbour list's

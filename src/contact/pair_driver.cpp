@@ -3,9 +3,12 @@
 namespace drumdem {
 
 void other_pair_contact(const PairParams& pp, const ContactGeometry& geo, double dt, PairList& L, int64_t sl) {
-  const ContactForce cf = contact_force(pp, geo, dt, L.history[sl]);
-  L.active[sl] = cf.open;
-  L.output[sl] = cf.open ? PairOutput{cf.force, -cross(geo.normal, cf.tangential), cf.rolling} : PairOutput{};
+  const uint32_t c = L.contact[sl];
+  const ContactForce cf = contact_force(pp, geo, dt, L.history[c]);
+  if (cf.open)
+    L.output[c] = PairOutput{cf.force, -cross(geo.normal, cf.tangential), cf.rolling};
+  else
+    close_pair_contact(L, sl);
 }
 
 }  // namespace drumdem

@@ -1,13 +1,15 @@
 // The pair driver: every listed pair of a block of particles through its
 // contact laws (thesis A.3), the Mindlin-Deresiewicz contacts batched into
 // vector lanes (MdBatch, contact/pair_force.hpp) and the others evaluated at
-// once. The step (sim/step.cpp) calls it block by block on each thread's
+// once; each open contact's history and force in its entry of the pair
+// list's store of open contacts (state/pair_list.hpp). The step (sim/step.cpp) calls it block by block on each thread's
 // range; the driver owns the distance test, the contact frame, the batching
 // and the dispatch on each pair's law ids (contact/law_registry.hpp).
 #pragma once
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
 #include "contact/pair_force.hpp"
 #include "core/periodic.hpp"
@@ -17,116 +19,186 @@
 
 namespace drumdem {
 
-// A pair contact that opens: history and output zeroed once.
-inline void close_pair_contact(PairList& L, int64_t sl) {
-  L.history[sl] = ContactHistory{};
-  L.output[sl] = PairOutput{};
-  L.active[sl] = 0;
-}
+// A pair contact that closes: its slot names the empty contact again (the
+// store entry stays unnamed until the next rebuild).
+inline void close_pair_contact(PairList& L, int64_t sl) { L.contact[sl] = 0; }
 
 // A pair contact whose laws do not run in lanes, through contact_force: out
 // of line, so that the lanes' path stays small.
 [[gnu::noinline]] void other_pair_contact(const PairParams& pp, const ContactGeometry& geo, double dt, PairList& L,
                                           int64_t sl);
 
-// The pair contacts of particles [lo, hi): every slot (i, j) of their half
-// lists, in slot order. A slot whose contact is open (touching, or held
-// beyond touching by an adhesive law) gets its force in output[slot] and
-// active = 1; one apart and not open is skipped after the distance test
-// (history and output are zeroed once, when the contact closes). The laws
-// are dispatched on the pair's ids (contact/law_registry.hpp); those that
-// run in lanes (Mindlin-Deresiewicz) are queued and evaluated kLanes at a
-// time (contact/pair_force.hpp), the others at once. Then each particle's
-// sum over its own slots, in slot order, goes to its force and torque
-// accumulators (the step's gather adds the slots where it is the partner).
-// `deep` gets the smallest i of a contact overlapping beyond the smaller
-// radius. Rolling: some pair of the model resists rolling (without, the loop
-// has no rolling code at all). layer: particles may be beads of a drum's
-// wall layer (Particles::fixed, boundary/wall_layer.hpp).
-template <bool Rolling>
-void pair_contacts(const Model& model, const PeriodicImage& image, double dt, Particles& p, PairList& L, int64_t lo,
-                   int64_t hi, bool layer, int64_t& deep) {
+// Particle i's values that the pair loop reads for each of its slots.
+struct PairOwner {
+  int64_t i;
+  double x, y, z, radius, mass;
+  bool fixed;
+  Vec3 velocity, spin;
+  int32_t material;
+};
+inline PairOwner pair_owner(const Particles& p, int64_t i, bool layer) {
+  PairOwner o;
+  o.i = i;
+  o.x = p.x[i];
+  o.y = p.y[i];
+  o.z = p.z[i];
+  o.radius = p.radius[i];
+  o.mass = p.mass[i];
+  o.fixed = layer && p.fixed(i);
+  o.velocity = p.velocity(i);
+  o.spin = p.spin(i);
+  o.material = p.material[i];
+  return o;
+}
+
+// What the pair loop shares between its slots.
+struct PairLoop {
+  const Model& model;
+  const PeriodicImage& image;
+  double dt;
+  Particles& p;
+  PairList& L;
+  bool layer;     // the drum has a wall layer (boundary/wall_layer.hpp)
+  int64_t& deep;  // smallest i of a contact overlapping beyond the smaller radius
   MdBatch batch;
-  for (int64_t i = lo; i < hi; ++i) {
-    const double xi = p.x[i], yi = p.y[i], zi = p.z[i], ri = p.radius[i], mass_i = p.mass[i];
-    const bool fixed_i = layer && p.fixed(i);
-    const Vec3 vi = p.velocity(i), wi = p.spin(i);
-    const int32_t mi = p.material[i];
-    for (int64_t sl = L.start[i]; sl < L.start[i + 1]; ++sl) {
-      const int32_t j = L.partner[sl];
-      const double dx = image.fold(0, p.x[j] - xi), dy = image.fold(1, p.y[j] - yi), dz = image.fold(2, p.z[j] - zi);
-      const double d2 = dx * dx + dy * dy + dz * dz, rj = p.radius[j], rsum = ri + rj;
-      if (d2 >= rsum * rsum) {
-        // Apart. An open contact closes here unless its law holds it beyond
-        // touching (adhesion), which the law then decides below.
-        if (!L.active[sl]) continue;
-        if (!model.pair(mi, p.material[j]).beyond_contact) {
+};
+
+// Slot sl = (i, j) of owner o. A slot whose contact is open (touching, or
+// held beyond touching by an adhesive law) gets its force in its store
+// entry; one apart and not open is skipped after the distance test (its
+// contact closes once, when it separates). A pair that touches while its
+// slot names no contact joins `pending` (given: the first pass), and is
+// evaluated once open_pending has given it an entry. The laws are
+// dispatched on the pair's ids (contact/law_registry.hpp); those that run
+// in lanes (Mindlin-Deresiewicz) are queued and evaluated kLanes at a time
+// (contact/pair_force.hpp), the others at once. Rolling: some pair of the
+// model resists rolling (without, the loop has no rolling code at all).
+template <bool Rolling>
+[[gnu::always_inline]] inline void pair_slot(PairLoop& loop, const PairOwner& o, int64_t sl,
+                                             std::vector<PairList::Pending>* pending) {
+  const Model& model = loop.model;
+  Particles& p = loop.p;
+  PairList& L = loop.L;
+  const int32_t j = L.partner[sl];
+  const double dx = loop.image.fold(0, p.x[j] - o.x), dy = loop.image.fold(1, p.y[j] - o.y),
+               dz = loop.image.fold(2, p.z[j] - o.z);
+  const double d2 = dx * dx + dy * dy + dz * dz, ri = o.radius, rj = p.radius[j], rsum = ri + rj;
+  const uint32_t c = L.contact[sl];
+  if (d2 >= rsum * rsum) {
+    // Apart. An open contact closes here unless its law holds it beyond
+    // touching (adhesion), which the law then decides below.
+    if (c == 0) return;
+    if (!model.pair(o.material, p.material[j]).beyond_contact) {
+      close_pair_contact(L, sl);
+      return;
+    }
+  }
+  const double d = std::sqrt(d2), inv_d = 1.0 / d;
+  if (d < (ri > rj ? ri : rj)) loop.deep = std::min(loop.deep, o.i);  // overlap beyond the smaller radius
+  // A bead of the wall layer is part of the drum; two beads are one rigid body.
+  const bool bead = loop.layer && (o.fixed || p.fixed(j));
+  if (bead && o.fixed && p.fixed(j)) return;
+  if (c == 0) {  // opens this step: an entry first (open_pending), then the laws
+    pending->push_back({static_cast<int32_t>(o.i), static_cast<uint32_t>(sl)});
+    return;
+  }
+  const Vec3 nrm{dx * inv_d, dy * inv_d, dz * inv_d};
+  ContactGeometry geo;
+  geo.normal = nrm;
+  geo.overlap = rsum - d;
+  geo.relative_velocity = o.velocity - p.velocity(j) + cross(ri * o.spin + rj * p.spin(j), nrm);
+  geo.effective_radius = ri * rj / rsum;
+  geo.effective_mass = o.mass * p.mass[j] / (o.mass + p.mass[j]);
+  const PairParams& pp = model.pair(o.material, p.material[j]);
+  if (Rolling && pp.laws.rolling != 0) {
+    geo.relative_spin = o.spin - p.spin(j);
+    geo.rolling_inertia = pair_rolling_inertia(o.mass, ri, p.inv_inertia[o.i], p.mass[j], rj, p.inv_inertia[j]);
+  }
+  if (bead) [[unlikely]] {
+    // m* and I_r of the free particle alone, as on a wall.
+    const int64_t f = o.fixed ? j : o.i;
+    geo.effective_mass = p.mass[f];
+    geo.rolling_inertia = wall_rolling_inertia(p.mass[f], p.radius[f], p.inv_inertia[f]);
+  }
+  ContactHistory& h = L.history[c];
+  MdBatch& batch = loop.batch;
+  // Laws evaluated in lanes are queued after their normal step; the
+  // others take the generic path, out of line.
+  with_law<TangentialLaws>(pp.laws.tangential, [&]<class TL>() __attribute__((always_inline)) {
+    if constexpr (TL::lanes) {
+      with_law<NormalLaws>(pp.laws.normal, [&]<class NL>() __attribute__((always_inline)) {
+        if (!contact_holds<NL>(pp, geo, h)) {
           close_pair_contact(L, sl);
-          continue;
+          return;
         }
-      }
-      const double d = std::sqrt(d2), inv_d = 1.0 / d;
-      if (d < (ri > rj ? ri : rj)) deep = std::min(deep, i);  // overlap beyond the smaller radius
-      const Vec3 nrm{dx * inv_d, dy * inv_d, dz * inv_d};
-      ContactGeometry geo;
-      geo.normal = nrm;
-      geo.overlap = rsum - d;
-      geo.relative_velocity = vi - p.velocity(j) + cross(ri * wi + rj * p.spin(j), nrm);
-      geo.effective_radius = ri * rj / rsum;
-      geo.effective_mass = mass_i * p.mass[j] / (mass_i + p.mass[j]);
-      const PairParams& pp = model.pair(mi, p.material[j]);
-      if (Rolling && pp.laws.rolling != 0) {
-        geo.relative_spin = wi - p.spin(j);
-        geo.rolling_inertia = pair_rolling_inertia(mass_i, ri, p.inv_inertia[i], p.mass[j], rj, p.inv_inertia[j]);
-      }
-      if (layer && (fixed_i || p.fixed(j))) [[unlikely]] {
-        // A bead of the wall layer is part of the drum: m* and I_r of the
-        // free particle alone, as on a wall. Two beads are one rigid body.
-        if (fixed_i && p.fixed(j)) continue;
-        const int64_t f = fixed_i ? j : i;
-        geo.effective_mass = p.mass[f];
-        geo.rolling_inertia = wall_rolling_inertia(p.mass[f], p.radius[f], p.inv_inertia[f]);
-      }
-      ContactHistory& h = L.history[sl];
-      // Laws evaluated in lanes are queued after their normal step; the
-      // others take the generic path, out of line.
-      with_law<TangentialLaws>(pp.laws.tangential, [&]<class TL>() __attribute__((always_inline)) {
-        if constexpr (TL::lanes) {
-          with_law<NormalLaws>(pp.laws.normal, [&]<class NL>() __attribute__((always_inline)) {
-            if (!contact_holds<NL>(pp, geo, h)) {
-              close_pair_contact(L, sl);
-              return;
-            }
-            L.active[sl] = 1;
-            const NormalStep ns = NL::step(pp, geo, h);
-            batch.add(pp, h, L.output[sl], nrm, geo.relative_velocity, geo.effective_mass, ns);
-            if (Rolling && pp.laws.rolling != 0) batch.add_rolling(pp, geo, h);  // in the same lanes
-            if (batch.count == kLanes) {
-              md_contact_batch(batch, dt);
-              if constexpr (Rolling) rolling_contact_batch(batch, dt);
-              batch.count = 0;
-            }
-          });
-        } else {
-          other_pair_contact(pp, geo, dt, L, sl);
+        const NormalStep ns = NL::step(pp, geo, h);
+        batch.add(pp, h, L.output[c], nrm, geo.relative_velocity, geo.effective_mass, ns);
+        if (Rolling && pp.laws.rolling != 0) batch.add_rolling(pp, geo, h);  // in the same lanes
+        if (batch.count == kLanes) {
+          md_contact_batch(batch, loop.dt);
+          if constexpr (Rolling) rolling_contact_batch(batch, loop.dt);
+          batch.count = 0;
         }
       });
+    } else {
+      other_pair_contact(pp, geo, loop.dt, L, sl);
     }
+  });
+}
+
+// The contacts left in the batch, one lane at a time (the same bits).
+template <bool Rolling>
+void finish_batch(PairLoop& loop) {
+  for (int k = 0; k < loop.batch.count; ++k) {
+    md_contact_lane(loop.batch, k, loop.dt);
+    if constexpr (Rolling) rolling_contact_lane(loop.batch, k, loop.dt);
   }
-  for (int k = 0; k < batch.count; ++k) {
-    md_contact_lane(batch, k, dt);
-    if constexpr (Rolling) rolling_contact_lane(batch, k, dt);
+  loop.batch.count = 0;
+  loop.batch.rolling_lanes = 0;  // as rolling_contact_batch leaves a batch
+  loop.batch.roll[MdBatch::rolling_law] = Lanes{};
+}
+
+// Particle i's sum over its own slots, in slot order, to its force and
+// torque accumulators (the gather adds the slots where it is the partner).
+inline void own_slot_sum(Particles& p, const PairList& L, int64_t i) {
+  Vec3 f, t;
+  for (int64_t sl = L.start[i]; sl < L.start[i + 1]; ++sl) {
+    const PairOutput& o = L.output_of(sl);  // zero for a pair apart
+    f += o.force;
+    t += o.moment;
   }
+  p.fx[i] = f.x;
+  p.fy[i] = f.y;
+  p.fz[i] = f.z;
+  p.tx[i] = t.x;
+  p.ty[i] = t.y;
+  p.tz[i] = t.z;
+}
+
+// The pair contacts of particles [lo, hi): every slot (i, j) of their half
+// lists, in slot order (contacts that open join `pending`), then each
+// particle's sum over its own slots.
+template <bool Rolling>
+void pair_contacts(PairLoop& loop, int64_t lo, int64_t hi, std::vector<PairList::Pending>& pending) {
+  const PairList& L = loop.L;
   for (int64_t i = lo; i < hi; ++i) {
-    Vec3 f, t;
-    for (int64_t sl = L.start[i]; sl < L.start[i + 1]; ++sl) {
-      const PairOutput& o = L.output[sl];  // zero for a pair apart
-      f += o.force;
-      t += o.moment;
-    }
-    p.fx[i] = f.x; p.fy[i] = f.y; p.fz[i] = f.z;
-    p.tx[i] = t.x; p.ty[i] = t.y; p.tz[i] = t.z;
+    const PairOwner o = pair_owner(loop.p, i, loop.layer);
+    for (int64_t sl = L.start[i]; sl < L.start[i + 1]; ++sl) pair_slot<Rolling>(loop, o, sl, &pending);
   }
+  finish_batch<Rolling>(loop);
+  for (int64_t i = lo; i < hi; ++i) own_slot_sum(loop.p, L, i);
+}
+
+// The contacts that opened this step, now in the store (PairList::
+// open_pending), evaluated as every open one; then their owners' sums
+// again, with them.
+template <bool Rolling>
+void opened_pair_contacts(PairLoop& loop, const std::vector<PairList::Pending>& opened) {
+  for (const PairList::Pending& e : opened)
+    pair_slot<Rolling>(loop, pair_owner(loop.p, e.particle, loop.layer), e.slot, nullptr);
+  finish_batch<Rolling>(loop);
+  for (size_t k = 0; k < opened.size(); ++k)
+    if (k == 0 || opened[k].particle != opened[k - 1].particle) own_slot_sum(loop.p, loop.L, opened[k].particle);
 }
 
 }  // namespace drumdem

@@ -21,7 +21,7 @@ void contact_of(const PeriodicImage& image, const Particles& p, const PairList& 
   point = p.position(i) + (p.radius[i] / (p.radius[i] + p.radius[j])) * d;
   // output.force is the force on i; the normal n points from i to j, so a
   // repulsive force on i is along -n.
-  normal_force = dist > 0.0 ? -dot(L.output[sl].force, d) / dist : 0.0;
+  normal_force = dist > 0.0 ? -dot(L.output_of(sl).force, d) / dist : 0.0;
 }
 
 // The bond's energy becomes its contact's own surface energy (JKR): the
@@ -34,7 +34,7 @@ void pull_through_contact(const Model& m, const Particles& p, PairList& L, int64
   const PairParams& pp = m.pair(p.material[b.i], p.material[b.j]);
   if (!has_surface_energy(pp)) return;  // a model built without the scenario's check: bookkeeping only
   const double energy = std::max(b.energy, pp.surface_energy);
-  L.history[sl].surface_energy = std::min(energy, pp.max_surface_energy);
+  L.history_of(sl).surface_energy = std::min(energy, pp.max_surface_energy);
 }
 
 double drum_angle_of(const Model& m, Vec3 x) {
@@ -97,7 +97,7 @@ void update_bonds(const Model& m, State& s, double dt, std::vector<BondEvent>* e
   for (size_t k = 0; k < s.bonds.size(); ++k) {
     Bond b = s.bonds[k];
     const int64_t sl = L.find(b.i, b.j);
-    if (sl < 0 || !L.active[sl]) {
+    if (sl < 0 || !L.open(sl)) {
       const Vec3 d{image.fold(0, p.x[b.j] - p.x[b.i]), image.fold(1, p.y[b.j] - p.y[b.i]),
                    image.fold(2, p.z[b.j] - p.z[b.i])};
       event(false, b, p.position(b.i) + (p.radius[b.i] / (p.radius[b.i] + p.radius[b.j])) * d, b.normal_force);
@@ -124,10 +124,10 @@ void update_bonds(const Model& m, State& s, double dt, std::vector<BondEvent>* e
   for (int32_t i = 0; i < static_cast<int32_t>(p.size()); ++i) {
     if (!(wet[i] > 0.0)) continue;
     for (int64_t sl = L.start[i]; sl < L.start[i + 1]; ++sl)
-      if (L.active[sl]) consider(i, L.partner[sl]);
+      if (L.open(sl)) consider(i, L.partner[sl]);
     for (int64_t q = L.reverse_start[i]; q < L.reverse_start[i + 1]; ++q) {
       const int64_t sl = L.reverse_slot[q];
-      if (!L.active[sl]) continue;
+      if (!L.open(sl)) continue;
       const auto owner =
           static_cast<int32_t>(std::upper_bound(L.start.begin(), L.start.end(), sl) - L.start.begin() - 1);
       if (!(wet[owner] > 0.0)) consider(owner, i);  // a wet owner finds it among its own slots

@@ -29,11 +29,12 @@ constexpr size_t vec = sizeof(std::vector<double>);
 static_assert(sizeof(Wetting) == 7 * vec, "new Wetting field: add it to visit_checkpoint_fields");
 static_assert(sizeof(Particles) == 22 * vec, "new Particles field: add it to visit_particle_fields");
 // Not saved, derived on restore (advance() rebuilds them when their sizes do
-// not match): PairList::active, State::wall_active and State::drum_active
+// not match): PairList::output (each step writes an open contact's before
+// any read; zero on restore), State::wall_active and State::drum_active
 // (from the histories), State::drum_history_next and drum_active_next
-// (scratch of sim/drum_slots.cpp),
-// PairList::thread_partners, carry_start and carry (build scratch).
-static_assert(sizeof(PairList) == 18 * vec + 8, "new PairList field: add it to visit_checkpoint_fields");
+// (scratch of sim/drum_slots.cpp), PairList::thread_partners, carry_start,
+// carry, moved_to, thread_open (build scratch) and pending (step scratch).
+static_assert(sizeof(PairList) == 21 * vec + 8, "new PairList field: add it to visit_checkpoint_fields");
 static_assert(sizeof(State) == sizeof(Particles) + sizeof(PairList) + sizeof(Wetting) + 9 * vec + 8 + sizeof(RunProgress) + sizeof(RunTag) + 16 + 8 +
                                    sizeof(PhaseTimes),
               "new State field: add it to visit_checkpoint_fields");
@@ -65,7 +66,8 @@ void visit_checkpoint_fields(S& s, F&& f) {
   visit_particle_fields(s.particles, f);
   f("pairs.builds", s.pairs.builds);
   f("pairs.start", s.pairs.start); f("pairs.partner", s.pairs.partner);
-  f("pairs.history", s.pairs.history); f("pairs.output", s.pairs.output);
+  f("pairs.contact", s.pairs.contact);
+  f("pairs.history", s.pairs.history);
   f("pairs.x0", s.pairs.x0); f("pairs.y0", s.pairs.y0); f("pairs.z0", s.pairs.z0);
   f("wall_history", s.wall_history);
   f("drum_slot", s.drum_slot);
@@ -135,10 +137,10 @@ std::string inconsistency(const State& s, const Header& h) {
   });
   if (!bad.empty()) return bad;
   const PairList& L = s.pairs;
-  if (L.partner.size() != h.slots || L.history.size() != h.slots || L.output.size() != h.slots)
-    return "pair slot arrays disagree with the header";
+  if (L.partner.size() != h.slots || L.contact.size() != h.slots) return "pair slot arrays disagree with the header";
   if (L.start.empty()) {
     if (h.slots != 0 || !L.x0.empty()) return "pair slots without pairs.start";
+    if (L.history.size() > 1) return "pairs.history without pairs.start";
   } else {
     if (L.start.size() != n + 1 || L.start[0] != 0 || static_cast<uint64_t>(L.start[n]) != h.slots)
       return "pairs.start does not span the slots";
@@ -149,6 +151,17 @@ std::string inconsistency(const State& s, const Header& h) {
       for (int64_t sl = L.start[i]; sl < L.start[i + 1]; ++sl)
         if (L.partner[sl] <= static_cast<int32_t>(i) || static_cast<size_t>(L.partner[sl]) >= n)
           return fmt::format("pairs.partner[{}] out of range", sl);
+    }
+    // The store of open contacts (state/pair_list.hpp): entry 0 the empty
+    // contact, each other entry named by one slot at most.
+    const ContactHistory empty{};
+    if (L.history.empty() || std::memcmp(&L.history[0], &empty, sizeof empty) != 0)
+      return "pairs.history[0] is not the empty contact";
+    std::vector<uint8_t> named(L.history.size(), 0);
+    for (size_t sl = 0; sl < L.contact.size(); ++sl) {
+      const uint32_t c = L.contact[sl];
+      if (c >= L.history.size()) return fmt::format("pairs.contact[{}] out of range", sl);
+      if (c != 0 && named[c]++) return fmt::format("pairs.contact[{}] names another slot's contact", sl);
     }
   }
   if (n > 0 && s.wall_history.size() % n != 0) return "wall_history size";
@@ -261,7 +274,7 @@ void read_checkpoint(const std::filesystem::path& path, State& out) {
   r.finish();
   if (const std::string why = inconsistency(s, h); !why.empty())
     r.fail(fmt::format("inconsistent checkpoint: {}", why));
-  if (!s.pairs.start.empty()) refresh_pair_index(s.pairs, h.particles);  // reverse index and flags
+  if (!s.pairs.start.empty()) refresh_pair_index(s.pairs, h.particles);  // reverse index and outputs
   out = std::move(s);
 }
 
@@ -282,6 +295,7 @@ uint64_t state_hash(const State& s) {
   auto add = [&](const auto& v) { h = fnv1a(v.data(), v.size() * sizeof(v[0]), h); };
   add(s.pairs.start);
   add(s.pairs.partner);
+  add(s.pairs.contact);
   add(s.pairs.history);
   add(s.wall_history);
   add(s.drum_slot);

@@ -95,28 +95,27 @@ PairOutput mirrored(const PairOutput& o) {
 void permute_pair_list(PairList& L, const std::vector<int32_t>& order, const std::vector<int32_t>& inverse) {
   const int64_t n = static_cast<int64_t>(order.size());
   if (static_cast<int64_t>(L.start.size()) != n + 1) return;  // never built: nothing to carry
-  const bool outputs = L.output.size() == L.partner.size();
-  // 1. The open contacts to the front, in old slot order (a slot moves only
-  //    down), renamed and mirrored where the renaming reverses the pair.
+  const bool outputs = L.output.size() == L.history.size();
+  // 1. The open contacts in old slot order, renamed; a store entry whose
+  //    pair the renaming reverses is mirrored in place (the store itself
+  //    stays as it is: the next build puts it in slot order).
   std::vector<int32_t> owner, partner;  // new names, i < j
-  int64_t m = 0;
+  std::vector<uint32_t> entry;
   for (int64_t i = 0; i < n; ++i)
     for (int64_t s = L.start[i]; s < L.start[i + 1]; ++s) {
-      if (L.history[s].max_overlap == 0.0) continue;
+      const uint32_t c = L.contact[s];
+      if (c == 0) continue;
       int32_t a = inverse[i], b = inverse[L.partner[s]];
-      ContactHistory h = L.history[s];
-      PairOutput o = outputs ? L.output[s] : PairOutput{};
       if (a > b) {
         std::swap(a, b);
-        h = mirrored(h);
-        o = mirrored(o);
+        L.history[c] = mirrored(L.history[c]);
+        if (outputs) L.output[c] = mirrored(L.output[c]);
       }
-      L.history[m] = h;
-      if (outputs) L.output[m] = o;
       owner.push_back(a);
       partner.push_back(b);
-      ++m;
+      entry.push_back(c);
     }
+  const auto m = static_cast<int64_t>(owner.size());
   // 2. Their new slots: by owner (a counting sort), then by partner within
   //    an owner (a handful each: insertion sort). Pairs are unique, so the
   //    order does not depend on the order they were found in.
@@ -126,30 +125,19 @@ void permute_pair_list(PairList& L, const std::vector<int32_t>& order, const std
   std::partial_sum(start.begin(), start.end(), start.begin());
   std::vector<int64_t>& cursor = L.carry_start;  // rebuild scratch
   cursor.assign(start.begin(), start.end() - 1);
-  std::vector<int32_t> by_slot(static_cast<size_t>(m));  // compacted entry in each new slot
+  std::vector<int32_t> by_slot(static_cast<size_t>(m));  // the contact in each new slot
   for (int64_t c = 0; c < m; ++c) by_slot[cursor[owner[c]]++] = static_cast<int32_t>(c);
   for (int64_t a = 0; a < n; ++a)
     for (int64_t k = start[a] + 1; k < start[a + 1]; ++k)
       for (int64_t l = k; l > start[a] && partner[by_slot[l - 1]] > partner[by_slot[l]]; --l)
         std::swap(by_slot[l - 1], by_slot[l]);
-  // 3. Move history and output into their slots in place, cycle by cycle:
-  //    target[c] is the new slot of the entry now at c.
-  std::vector<int32_t>& target = owner;  // owner is done with
-  for (int64_t k = 0; k < m; ++k) target[by_slot[k]] = static_cast<int32_t>(k);
+  // 3. The slots name their entries.
   L.partner.resize(static_cast<size_t>(m));
-  for (int64_t k = 0; k < m; ++k) L.partner[k] = partner[by_slot[k]];
-  for (int64_t c = 0; c < m; ++c)
-    while (target[c] != c) {
-      const int32_t t = target[c];
-      std::swap(L.history[c], L.history[t]);
-      if (outputs) std::swap(L.output[c], L.output[t]);
-      std::swap(target[c], target[t]);
-    }
-  L.history.resize(static_cast<size_t>(m));
-  if (outputs)
-    L.output.resize(static_cast<size_t>(m));
-  else
-    L.output.assign(static_cast<size_t>(m), PairOutput{});
+  L.contact.resize(static_cast<size_t>(m));
+  for (int64_t k = 0; k < m; ++k) {
+    L.partner[k] = partner[by_slot[k]];
+    L.contact[k] = entry[by_slot[k]];
+  }
   std::swap(L.start, start);
   auto follow = [&](std::vector<double>& v) {
     if (v.size() != static_cast<size_t>(n)) return;

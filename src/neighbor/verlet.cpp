@@ -153,17 +153,16 @@ void build_reverse_index(PairList& L, size_t n) {
     L.reverse_slot[cursor[L.partner[s]]++] = static_cast<int32_t>(s);
 }
 
-// The open contacts of the old list (those whose history is not zero), by
-// particle i in L.carry[carry_start[i] .. carry_start[i+1]), sorted by
-// partner: the rebuild carries them into the new list and reuses the
-// history array in place, so the list keeps one history per slot plus one
-// per open contact (a full second history array would cost 96 B per slot).
+// The open contacts of the old list, by particle i in
+// L.carry[carry_start[i] .. carry_start[i+1]), sorted by partner: partner
+// and store entry (8 B each). The rebuild merges them into the new sorted
+// partner lists; the store itself stays where it is until reorder_store.
 void carry_open_contacts(PairList& L, int64_t n) {
   L.carry_start.assign(static_cast<size_t>(n) + 1, 0);
 #pragma omp parallel for schedule(static) num_threads(threads_for(n))
   for (int64_t i = 0; i < n; ++i) {
     int64_t open = 0;
-    for (int64_t s = L.start[i]; s < L.start[i + 1]; ++s) open += L.history[s].max_overlap != 0.0;
+    for (int64_t s = L.start[i]; s < L.start[i + 1]; ++s) open += L.contact[s] != 0;
     L.carry_start[i + 1] = open;
   }
   std::partial_sum(L.carry_start.begin(), L.carry_start.end(), L.carry_start.begin());
@@ -172,8 +171,35 @@ void carry_open_contacts(PairList& L, int64_t n) {
   for (int64_t i = 0; i < n; ++i) {
     int64_t o = L.carry_start[i];
     for (int64_t s = L.start[i]; s < L.start[i + 1]; ++s)
-      if (L.history[s].max_overlap != 0.0) L.carry[o++] = {L.partner[s], L.history[s]};
+      if (L.contact[s] != 0) L.carry[o++] = {L.partner[s], L.contact[s]};
   }
+}
+
+// Moves each carried store entry k to its new entry moved_to[k] (0: not
+// carried, a hole or a contact no longer listed), in place: each chain of
+// moves ends at an entry whose own contact is not kept, or closes on
+// itself. One pass, one copy per moved entry; then the store holds the
+// empty contact and the open contacts in slot order, entries 1..open.
+void reorder_store(PairList& L, size_t open) {
+  std::vector<uint32_t>& to = L.moved_to;
+  std::vector<ContactHistory>& h = L.history;
+  for (size_t k = 1; k < to.size(); ++k) {
+    uint32_t d = to[k];
+    if (d == 0 || d == k) continue;
+    to[k] = 0;
+    ContactHistory moving = h[k];
+    for (;;) {
+      const uint32_t next = to[d];  // where the entry now at d goes (0: nothing to keep there)
+      if (next == 0) {
+        h[d] = moving;
+        break;
+      }
+      to[d] = 0;
+      std::swap(moving, h[d]);
+      d = next;
+    }
+  }
+  h.resize(open + 1);
 }
 
 }  // namespace
@@ -213,9 +239,8 @@ void sort_particles_by_cell(const Model& model, Particles& p) {
 
 void refresh_pair_index(PairList& L, size_t n) {
   build_reverse_index(L, n);
-  L.active.resize(L.history.size());
-  for (size_t s = 0; s < L.history.size(); ++s) L.active[s] = L.history[s].max_overlap != 0.0;
-  if (L.output.size() != L.partner.size()) L.output.assign(L.partner.size(), PairOutput{});
+  if (L.history.empty()) L.close_all();
+  if (L.output.size() != L.history.size()) L.output.assign(L.history.size(), PairOutput{});
 }
 
 void build_pair_list(const Model& model, Particles& p, PairList& L) {
@@ -231,15 +256,19 @@ void build_pair_list(const Model& model, Particles& p, PairList& L) {
   const PeriodicImage image(model.domain.periodic,
                             {model.domain.length().x, model.domain.length().y, model.domain.length().z});
   const std::array<bool, 3> periodic = model.domain.periodic;
-  const bool have_old = static_cast<int64_t>(L.start.size()) == n + 1;
+  const bool have_old =
+      static_cast<int64_t>(L.start.size()) == n + 1 && L.contact.size() == L.partner.size() && !L.history.empty();
 
   if (have_old) carry_open_contacts(L, n);
+  L.moved_to.assign(have_old ? L.history.size() : 0, 0u);
 
   std::vector<int64_t>& next_start = L.next_start;
   next_start.assign(n + 1, 0);
   if (L.thread_partners.size() < 2 * static_cast<size_t>(omp_get_max_threads()))
     L.thread_partners.resize(2 * static_cast<size_t>(omp_get_max_threads()));
+  L.thread_open.assign(static_cast<size_t>(omp_get_max_threads()) + 1, 0);
 
+  int64_t open = 0;  // open contacts carried
   // One distance pass: each thread finds the partners of a contiguous range
   // of particles into its own buffer (sorted per particle), then, once the
   // offsets are known, copies them into place and carries the history.
@@ -288,30 +317,46 @@ void build_pair_list(const Model& model, Particles& p, PairList& L) {
     {
       std::partial_sum(next_start.begin(), next_start.end(), next_start.begin());
       resize_with_margin(L.next_partner, next_start[n]);
-      resize_with_margin(L.history, next_start[n]);  // rewritten in place: the old contacts are in L.carry
-      resize_with_margin(L.active, next_start[n]);
-      resize_with_margin(L.output, next_start[n]);
+      resize_with_margin(L.contact, next_start[n]);  // rewritten in place: the old entries are in L.carry
     }
     std::copy(found.begin(), found.end(), L.next_partner.begin() + next_start[lo]);
-    std::fill(L.output.begin() + next_start[lo], L.output.begin() + next_start[hi], PairOutput{});
-    // Carry history: merge each i's old open contacts (sorted by j) into its
-    // new sorted partner list.
+    // Carry the contacts: merge each i's old open contacts (sorted by j)
+    // into its new sorted partner list, first naming the old entries.
+    int64_t carried = 0;
     for (int64_t i = lo; i < hi; ++i) {
       int64_t o = have_old ? L.carry_start[i] : 0;
       const int64_t o_end = have_old ? L.carry_start[i + 1] : 0;
       for (int64_t s = next_start[i]; s < next_start[i + 1]; ++s) {
         const int32_t j = L.next_partner[s];
         while (o < o_end && L.carry[o].partner < j) ++o;
-        if (o < o_end && L.carry[o].partner == j) {
-          L.history[s] = L.carry[o].history;
-          L.active[s] = L.carry[o].history.max_overlap != 0.0;
-        } else {
-          L.history[s] = ContactHistory{};
-          L.active[s] = 0;
-        }
+        const bool kept = o < o_end && L.carry[o].partner == j;
+        L.contact[s] = kept ? L.carry[o].contact : 0u;
+        carried += kept;
       }
     }
+    L.thread_open[t + 1] = carried;
+#pragma omp barrier
+#pragma omp single
+    {
+      std::partial_sum(L.thread_open.begin(), L.thread_open.begin() + nt + 1, L.thread_open.begin());
+      open = L.thread_open[nt];
+    }
+    // Then their new entries, in slot order: this thread's from 1 + the
+    // contacts the threads before it carried.
+    uint32_t entry = static_cast<uint32_t>(L.thread_open[t]);
+    for (int64_t s = next_start[lo]; s < next_start[hi]; ++s)
+      if (L.contact[s] != 0) {
+        L.moved_to[L.contact[s]] = ++entry;
+        L.contact[s] = entry;
+      }
   }
+  if (have_old) {
+    reorder_store(L, static_cast<size_t>(open));
+  } else {
+    L.history.assign(1, ContactHistory{});
+  }
+  resize_with_margin(L.output, L.history.size());
+  std::fill(L.output.begin(), L.output.end(), PairOutput{});
   std::swap(L.start, L.next_start);
   std::swap(L.partner, L.next_partner);
   build_reverse_index(L, static_cast<size_t>(n));

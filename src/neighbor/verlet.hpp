@@ -13,10 +13,11 @@
 
 namespace drumdem {
 
-// Wrap positions into the box on periodic axes, rebuild the list, carry the
-// history of pairs present before and after (new pairs start zeroed), set
-// the active flags from the history and zero the outputs. One distance pass,
-// in parallel; no allocation once the scratch has grown.
+// Wrap positions into the box on periodic axes, rebuild the list and carry
+// the open contacts of pairs present before and after (new pairs start
+// apart): the store then holds them in slot order, without holes, their
+// outputs zeroed. One distance pass, in parallel; no allocation once the
+// scratch has grown.
 void build_pair_list(const Model& model, Particles& particles, PairList& pairs);
 
 // The cell order of the particles: new particle k is old particle order[k].
@@ -33,10 +34,9 @@ std::vector<int32_t> cell_order(const Model& model, const Particles& particles);
 // whole state). Ids are kept in particles.id.
 void sort_particles_by_cell(const Model& model, Particles& particles);
 
-// Rebuild what build_pair_list() derives from start/partner/history — the
-// reverse index and the active flags — and size the outputs (for a list
-// restored from a checkpoint). advance() calls it when their sizes do not
-// match the list.
+// Rebuild what build_pair_list() derives from start/partner — the reverse
+// index — and size the outputs to the store, zero (for a list restored from
+// a checkpoint). advance() calls it when their sizes do not match the list.
 void refresh_pair_index(PairList& pairs, size_t particles);
 
 }  // namespace drumdem

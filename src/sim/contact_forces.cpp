@@ -14,7 +14,7 @@ namespace drumdem {
 namespace {
 
 // One evaluated pair slot: the force on i and the moment -n x T, as the
-// step stores them in PairOutput, with the geometry.
+// step stores them in its PairOutput, with the geometry.
 struct PairResult {
   bool touching = false;
   PairContact contact;
@@ -54,7 +54,8 @@ struct ContactEvaluator::Impl {
     const size_t n = s.particles.size();
     const PairList& L = s.pairs;
     const bool usable = !s.pair_list_stale && L.start.size() == n + 1 && L.reverse_start.size() == n + 1 &&
-                        L.reverse_slot.size() == L.partner.size() && L.history.size() == L.partner.size();
+                        L.reverse_slot.size() == L.partner.size() && L.contact.size() == L.partner.size() &&
+                        !L.history.empty();
     if (usable) {
       p = &s.particles;
       list = &L;
@@ -84,11 +85,11 @@ struct ContactEvaluator::Impl {
 
   // History of the pair (i, j) in list slot sl, as the next step reads it.
   ContactHistory history(int64_t sl, int32_t i, int32_t j) const {
-    if (own_list) return list->history[sl];
+    if (own_list) return list->open(sl) ? list->history_of(sl) : ContactHistory{};
     const PairList& L = state.pairs;
-    if (L.start.size() != p->size() + 1 || L.history.size() != L.partner.size()) return {};
+    if (L.start.size() != p->size() + 1 || L.contact.size() != L.partner.size()) return {};
     const int64_t k = L.find(i, j);
-    return k >= 0 ? L.history[k] : ContactHistory{};
+    return k >= 0 && L.open(k) ? L.history_of(k) : ContactHistory{};
   }
 
   // The pair driver (contact/pair_driver.hpp) for one slot (i < j), on a copy of the history.

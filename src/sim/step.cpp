@@ -69,14 +69,14 @@ DrumLoad wall_bead_load(const Drum& d, const Particles& p, const PairList& L, in
     load.axial_torque -= dx * force.y - dy * force.x + moment_z;
   };
   for (int64_t sl = L.start[i]; sl < L.start[i + 1]; ++sl) {  // i first: the partner gets -force
-    const PairOutput& o = L.output[sl];
+    const PairOutput& o = L.output_of(sl);                    // zero for a pair apart
     const int64_t j = L.partner[sl];
     on_partner(j, -1.0 * o.force, p.radius[j] * o.moment.z - o.rolling.z);
   }
   for (int64_t q = L.reverse_start[i]; q < L.reverse_start[i + 1]; ++q) {
     const int64_t sl = L.reverse_slot[q];
-    if (!L.active[sl]) continue;
-    const PairOutput& o = L.output[sl];
+    if (!L.open(sl)) continue;
+    const PairOutput& o = L.output_of(sl);
     const auto it = std::upper_bound(L.start.begin(), L.start.end(), sl);  // the slot's owner
     const int64_t j = it - L.start.begin() - 1;
     on_partner(j, o.force, p.radius[j] * o.moment.z + o.rolling.z);
@@ -114,13 +114,12 @@ void derive_wall_active(State& s) {
 // pair's laws keep now (contact/law_registry.hpp: carried_history).
 void carry_histories(const Model& model, State& s) {
   const Particles& p = s.particles;
-  const PairList& L = s.pairs;
+  PairList& L = s.pairs;
   const size_t n = p.size();
   const auto open = [](const ContactHistory& h) { return h.max_overlap != 0.0 || h.normal_force != 0.0; };
   for (size_t i = 0; i < n; ++i)
     for (int64_t sl = L.start[i]; sl < L.start[i + 1]; ++sl)
-      if (open(s.pairs.history[sl]))
-        carried_history(model.pair(p.material[i], p.material[L.partner[sl]]), s.pairs.history[sl]);
+      if (L.open(sl)) carried_history(model.pair(p.material[i], p.material[L.partner[sl]]), L.history_of(sl));
   for (size_t w = 0; w < model.walls.size(); ++w)
     for (size_t i = 0; i < n; ++i)
       if (open(s.wall_history[w * n + i]))
@@ -183,8 +182,7 @@ StepScene step_scene(const Model& model, State& s) {
   if (k.layer) place_wall_layer(model, s.drum_angle, s.time, p);  // the beads as this stage's drum moves them
   if (L.start.size() != p.size() + 1) {
     s.pair_list_stale = true;  // never built for these particles
-  } else if (L.active.size() != L.partner.size() || L.output.size() != L.partner.size() ||
-             L.reverse_start.size() != p.size() + 1) {
+  } else if (L.history.empty() || L.output.size() != L.history.size() || L.reverse_start.size() != p.size() + 1) {
     refresh_pair_index(L, p.size());  // a list restored without its derived arrays
   }
   if (s.wall_active.size() != s.wall_history.size() || s.drum_active.size() != s.drum_history.size())
@@ -227,17 +225,31 @@ void rebuild_if_stale(const Model& model, State& s) {
   if (model.drum) assign_drum_slots(model, s);
 }
 
-// Pair forces: the thread's particles block by block, each slot's force into
-// the slot and each particle's sum over its own slots into its accumulators
-// (contact/pair_driver.hpp). No slot is written by two threads: no atomics.
+// Pair forces (every thread of the region): the thread's particles block by
+// block, each open contact's force into its store entry and each particle's
+// sum over its own slots into its accumulators (contact/pair_driver.hpp);
+// the pairs that start touching wait for their entries (one thread gives
+// them all, in slot order, once every thread is done), then each thread
+// evaluates its own. No entry is written by two threads: no atomics.
 void pair_forces(const StepScene& k, ParticleRange range, int64_t& deep) {
+  PairLoop loop{k.model, k.image, k.dt, k.p, k.L, k.layer, deep, {}};
+  std::vector<PairList::Pending>& opened = k.L.pending[omp_get_thread_num()];
+  opened.clear();
   for (int64_t lo = range.first; lo < range.last; lo += kBlock) {
     const int64_t hi = std::min(range.last, lo + kBlock);
     if (k.rolling)
-      pair_contacts<true>(k.model, k.image, k.dt, k.p, k.L, lo, hi, k.layer, deep);
+      pair_contacts<true>(loop, lo, hi, opened);
     else
-      pair_contacts<false>(k.model, k.image, k.dt, k.p, k.L, lo, hi, k.layer, deep);
+      pair_contacts<false>(loop, lo, hi, opened);
   }
+#pragma omp barrier
+#pragma omp single
+  k.L.open_pending(omp_get_num_threads());
+  if (opened.empty()) return;
+  if (k.rolling)
+    opened_pair_contacts<true>(loop, opened);
+  else
+    opened_pair_contacts<false>(loop, opened);
 }
 
 // Gather, particles [lo, hi): the slots where i is the partner (through the
@@ -251,19 +263,19 @@ void gather(const StepScene& k, int64_t lo, int64_t hi) {
   for (int64_t i = lo; i < hi; ++i) {
     Vec3 f = p.force(i), m = p.torque(i);
     for (int64_t q = L.reverse_start[i]; q < L.reverse_start[i + 1]; ++q) {
-      const int64_t sl = L.reverse_slot[q];
-      if (!L.active[sl]) continue;
-      const PairOutput& o = L.output[sl];
+      const uint32_t c = L.contact[L.reverse_slot[q]];
+      if (c == 0) continue;
+      const PairOutput& o = L.output[c];
       f -= o.force;
       m += o.moment;
     }
     m = p.radius[i] * m;
     if (k.rolling) {
       Vec3 mr;
-      for (int64_t sl = L.start[i]; sl < L.start[i + 1]; ++sl) mr += L.output[sl].rolling;
+      for (int64_t sl = L.start[i]; sl < L.start[i + 1]; ++sl) mr += L.output_of(sl).rolling;
       for (int64_t q = L.reverse_start[i]; q < L.reverse_start[i + 1]; ++q) {
-        const int64_t sl = L.reverse_slot[q];
-        if (L.active[sl]) mr -= L.output[sl].rolling;
+        const uint32_t c = L.contact[L.reverse_slot[q]];
+        if (c != 0) mr -= L.output[c].rolling;
       }
       m += mr;
     }
@@ -435,6 +447,7 @@ void advance(const Model& model, State& s, int64_t steps) {
   const StepScene k = step_scene(model, s);
   const int64_t n = k.n;
   const int threads = threads_for(n);
+  if (s.pairs.pending.size() < static_cast<size_t>(threads)) s.pairs.pending.resize(threads);
   for (int64_t step = 0; step < steps; ++step) {
     const StepCoefficients c = step_coefficients(k);
     const double t0 = omp_get_wtime();

@@ -13,13 +13,61 @@ int64_t PairList::find(int32_t i, int32_t j) const {
   return (it != last && *it == j) ? it - partner.begin() : -1;
 }
 
+size_t PairList::open_contacts() const {
+  return static_cast<size_t>(std::count_if(contact.begin(), contact.end(), [](uint32_t c) { return c != 0; }));
+}
+
+namespace {
+// Room for n store entries: exact the first time, then 1/8 beyond (the
+// store grows by the contacts that open between rebuilds).
+template <class T>
+void grow_store(std::vector<T>& v, size_t n) {
+  if (v.capacity() < n) v.reserve(v.size() <= 1 ? n : n + n / 8);
+  v.resize(n);
+}
+}  // namespace
+
+ContactHistory& PairList::open_contact(size_t slot, const ContactHistory& h) {
+  if (history.empty()) history.assign(1, ContactHistory{});
+  const size_t k = history.size();
+  grow_store(history, k + 1);
+  grow_store(output, k + 1);
+  history[k] = h;
+  output[k] = PairOutput{};
+  contact[slot] = static_cast<uint32_t>(k);
+  return history[k];
+}
+
+void PairList::close_all() {
+  std::fill(contact.begin(), contact.end(), 0u);
+  history.assign(1, ContactHistory{});
+  output.assign(1, PairOutput{});
+}
+
+void PairList::open_pending(int threads) {
+  if (history.empty()) close_all();
+  size_t total = history.size();
+  for (int t = 0; t < threads; ++t) total += pending[t].size();
+  if (total == history.size()) return;
+  size_t k = history.size();
+  grow_store(history, total);
+  grow_store(output, total);
+  for (int t = 0; t < threads; ++t)
+    for (const Pending& e : pending[t]) {
+      history[k] = ContactHistory{};
+      output[k] = PairOutput{};
+      contact[e.slot] = static_cast<uint32_t>(k++);
+    }
+}
+
 size_t PairList::bytes() const {
   auto b = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  size_t scratch = b(thread_partners);
+  size_t scratch = b(thread_partners) + b(pending);
   for (const auto& t : thread_partners) scratch += b(t);
-  return b(start) + b(partner) + b(history) + b(output) + b(active) + b(reverse_start) + b(reverse_slot) +
-         b(x0) + b(y0) + b(z0) + b(next_start) + b(next_partner) + b(carry_start) + b(carry) + b(cell_start) +
-         b(cell_particles) + b(particle_cell) + scratch;
+  for (const auto& t : pending) scratch += b(t);
+  return b(start) + b(partner) + b(contact) + b(history) + b(output) + b(reverse_start) + b(reverse_slot) + b(x0) +
+         b(y0) + b(z0) + b(next_start) + b(next_partner) + b(carry_start) + b(carry) + b(moved_to) + b(thread_open) +
+         b(cell_start) + b(cell_particles) + b(particle_cell) + scratch;
 }
 
 }  // namespace drumdem

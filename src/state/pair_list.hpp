@@ -1,9 +1,12 @@
-// The Verlet pair list and the contact history it carries (built by
-// neighbor/). A half list in CSR form: particle i's candidate partners j > i
-// are partner[start[i] .. start[i+1]), sorted by j. Each slot has the contact
-// history and, each step, the pair force. reverse_* lists, for each particle,
-// the slots where it is the partner, so forces are summed per particle
-// without atomics and in a fixed order (bit-identical for any thread count).
+// The Verlet pair list and the contacts it carries (built by neighbor/). A
+// half list in CSR form: particle i's candidate partners j > i are
+// partner[start[i] .. start[i+1]), sorted by j. A slot whose pair is in
+// contact (touching, or held beyond touching by an adhesive law) names its
+// entry in the store of open contacts, contact[slot] > 0: the entry's
+// history and, each step, its pair force. reverse_* lists, for each
+// particle, the slots where it is the partner, so forces are summed per
+// particle without atomics and in a fixed order (bit-identical for any
+// thread count).
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -13,31 +16,35 @@
 
 namespace drumdem {
 
-// Per-slot result of this step's pair force (48 B).
+// Result of this step's force of an open contact (72 B).
 struct PairOutput {
   Vec3 force;   // total contact force on particle i (the partner gets -force), N
   Vec3 moment;  // -n x T_total; torque on each particle is its radius times this, N
   Vec3 rolling;  // rolling resistance torque on particle i (the partner gets -rolling), N m
 };
 
-// Layout, per slot: partner 4 B + active 1 B (read for every slot every
-// step), history 120 B + output 72 B (touched only while the pair touches, or
-// once when it separates), reverse_slot 4 B (read by the gather), and the
-// rebuild's next_partner 4 B. Per open contact: its carried history (128 B,
-// scratch of the rebuild). A pair that is in the list but not touching costs
-// the step its partner index, its flag and the partner's position and radius.
-// Slot indices are 32-bit in the per-slot arrays (partner, reverse_slot):
-// up to 2^31 slots, some 4e8 particles.
+// Layout, per slot: partner 4 B and contact 4 B (read for every slot every
+// step), reverse_slot 4 B (read by the gather) and the rebuild's
+// next_partner 4 B. Per open contact: its history (120 B) and output (72 B)
+// in the store, and at a rebuild 8 B of carried index plus 4 B of the
+// store's move. A pair that is listed but not touching costs the step its
+// partner index, its contact index and the partner's position and radius.
+//
+// The store: history[k] and output[k] for k = contact[slot] > 0. Entry 0 is
+// the empty contact (zero history, zero output) that every closed slot
+// names, so a sum over a particle's slots adds zero for pairs apart. A
+// rebuild puts the open contacts in slot order, entries 1..m; a contact that
+// opens between rebuilds gets the next free entry at the end of the step's
+// pair loop (open_pending: in slot order, the same entries for any thread
+// count); one that closes leaves its entry unnamed (a hole) until the next
+// rebuild. Indices are 32-bit: up to 2^31 slots and open contacts, some
+// 4e8 particles.
 struct PairList {
   std::vector<int64_t> start;              // size N+1
   std::vector<int32_t> partner;            // 4 B per slot
-  std::vector<ContactHistory> history;     // 96 B per slot; zero while the pair does not touch
-  std::vector<PairOutput> output;          // 48 B per slot; zero while the pair does not touch
-  // 1 B per slot: 1 while history/output hold a contact (the pair touched at
-  // its last evaluation), so the step reads neither for pairs that stay
-  // apart. Derived: build_pair_list() and refresh_pair_index() set it from
-  // history (max_overlap != 0).
-  std::vector<uint8_t> active;
+  std::vector<uint32_t> contact;           // 4 B per slot: entry in history/output, 0 while the pair is apart
+  std::vector<ContactHistory> history;     // the store: entry 0 empty, then the open contacts (and holes)
+  std::vector<PairOutput> output;          // this step's force of each store entry; entry 0 zero
   std::vector<int64_t> reverse_start;      // size N+1
   std::vector<int32_t> reverse_slot;       // 4 B per slot
   std::vector<double> x0, y0, z0;          // positions at the last build, m
@@ -47,23 +54,50 @@ struct PairList {
   std::vector<int64_t> next_start;
   std::vector<int32_t> next_partner;
   // The old list's open contacts during a rebuild, by particle (carry_start,
-  // size N+1): partner and history (neighbor/verlet.cpp).
+  // size N+1): partner and store entry (neighbor/verlet.cpp); and the new
+  // entry of each old store entry (0: not carried).
   struct Carried {
     int32_t partner;
-    ContactHistory history;
+    uint32_t contact;
   };
   std::vector<int64_t> carry_start;
   std::vector<Carried> carry;
+  std::vector<uint32_t> moved_to;
+  std::vector<int64_t> thread_open;  // open contacts each thread carried (their first new entry)
   // Per OpenMP thread t: [2t] the partners it found this build, [2t+1] its
   // candidate buffer.
   std::vector<std::vector<int32_t>> thread_partners;
   std::vector<int64_t> cell_start;
   std::vector<int32_t> cell_particles;
   std::vector<int32_t> particle_cell;
+  // Per OpenMP thread: the slots whose contact opens this step, in slot
+  // order, until open_pending() gives them store entries.
+  struct Pending {
+    int32_t particle;  // the slot's owner i
+    uint32_t slot;
+  };
+  std::vector<std::vector<Pending>> pending;
 
   size_t slots() const { return partner.size(); }
+  bool open(size_t slot) const { return contact[slot] != 0; }
+  // History of the contact in `slot` (the empty contact while it is apart).
+  const ContactHistory& history_of(size_t slot) const { return history[contact[slot]]; }
+  ContactHistory& history_of(size_t slot) { return history[contact[slot]]; }
+  const PairOutput& output_of(size_t slot) const { return output[contact[slot]]; }
+  // Open contacts (slots that name a store entry).
+  size_t open_contacts() const;
   // Slot of the pair (i, j), or -1 if it is not in the list.
   int64_t find(int32_t i, int32_t j) const;
+  // Open the contact of `slot` (apart) with history h at a new store entry,
+  // outside the step (tests, restored scenes); returns its history.
+  ContactHistory& open_contact(size_t slot, const ContactHistory& h);
+  // Close every contact: the store holds the empty contact only.
+  void close_all();
+  // Called by one thread once every thread's pending list is complete:
+  // gives them the next store entries, thread by thread (threads take
+  // consecutive particle ranges, so this is slot order), each a zero
+  // history. No allocation once the store's capacity has grown.
+  void open_pending(int threads);
   size_t bytes() const;
 };
 

@@ -173,7 +173,7 @@ TEST(Jkr, PairHeldBeyondTouchingWhateverTheSkin) {
     st.particles.vy[1] = st.particles.vy[0] = 0;
     st.particles.y[0] = 0;
     advance(m, st, 1);
-    if (st.pairs.slots() == 0 || !st.pairs.active[0]) break;
+    if (st.pairs.slots() == 0 || !st.pairs.open(0)) break;
     last_held = overlap;
   }
   std::printf("pair separates after %.6e m (closed form %.6e)\n", last_held, df);
@@ -225,11 +225,11 @@ TEST(Jkr, StateFromADryRunTakesThePairsSurfaceEnergy) {
   st.particles.add({0, 3 * kRadius - 2e-6, 0}, {}, {}, kRadius, s.density, 0);
   prepare(dry, st);
   advance(dry, st, 1);
-  ASSERT_GT(st.pairs.history[0].max_force, 0.0);
+  ASSERT_GT(st.pairs.history_of(0).max_force, 0.0);
   ASSERT_GT(st.wall_history[0].max_force, 0.0);
   const Model wet = jkr_wall_model(s, kGamma, law_id<ThorntonAdhesive>);
   adopt(wet, st);
-  EXPECT_EQ(st.pairs.history[0].surface_energy, kGamma);
+  EXPECT_EQ(st.pairs.history_of(0).surface_energy, kGamma);
   EXPECT_EQ(st.wall_history[0].surface_energy, kGamma);
 }
 

@@ -70,8 +70,8 @@ struct BondedPair {
     advance(m, st, 1);
     update_bonds(m, st, kStep, events);
   }
-  bool open() const { return st.pairs.slots() > 0 && st.pairs.active[0]; }
-  double contact_energy() const { return st.pairs.history[0].surface_energy; }
+  bool open() const { return st.pairs.slots() > 0 && st.pairs.open(0); }
+  double contact_energy() const { return st.pairs.history_of(0).surface_energy; }
   double force() const { return st.particles.fy[1]; }  // on sphere 1, +y: repulsion
 };
 
@@ -212,7 +212,7 @@ TEST(BondsPull, BondedWetBedResumesBitForBit) {
   advance_granulation(m, a.state, 10000, nullptr);  // 0.06 s: the beads fall through the spray and land
   const auto pulling = [](const State& s) {
     int n = 0;
-    for (size_t sl = 0; sl < s.pairs.slots(); ++sl) n += s.pairs.active[sl] && s.pairs.history[sl].surface_energy > 0;
+    for (size_t sl = 0; sl < s.pairs.slots(); ++sl) n += s.pairs.open(sl) && s.pairs.history_of(sl).surface_energy > 0;
     return n;
   };
   std::printf("after 10000 steps: %zu bonds, %d contacts pulling\n", a.state.bonds.size(), pulling(a.state));

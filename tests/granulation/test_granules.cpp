@@ -126,7 +126,7 @@ TEST(Bonds, BuiltBreakIsLoggedWithPairAndPlace) {
   s.particles.id = {10, 11, 12};
   prepare(m, s);
   advance(m, s, 1);
-  ASSERT_EQ(s.pairs.active[s.pairs.find(0, 1)], 1);
+  ASSERT_TRUE(s.pairs.open(s.pairs.find(0, 1)));
   s.bonds.push_back(make_bond(0, 1, 0.5, nullptr, 0.5, nullptr, s.time));
   std::vector<BondEvent> events;
   update_bonds(m, s, m.time_step, &events);

@@ -67,6 +67,7 @@ void expect_identical(const State& a, const State& b) {
   ASSERT_TRUE(same_bytes(p.id, q.id));
   ASSERT_TRUE(same_bytes(a.pairs.start, b.pairs.start));
   ASSERT_TRUE(same_bytes(a.pairs.partner, b.pairs.partner));
+  ASSERT_TRUE(same_bytes(a.pairs.contact, b.pairs.contact));
   ASSERT_TRUE(same_bytes(a.pairs.history, b.pairs.history));
   ASSERT_TRUE(same_bytes(a.pairs.reverse_start, b.pairs.reverse_start));
   ASSERT_TRUE(same_bytes(a.pairs.reverse_slot, b.pairs.reverse_slot));
@@ -87,7 +88,7 @@ TEST(Checkpoint, RestoredCopyStepsInLockstepBitForBit) {
   advance(a.model, a.state, 500);
   // The test means something only with live contact history.
   int sticking = 0, on_floor = 0;
-  for (const ContactHistory& h : a.state.pairs.history) sticking += h.tangential[0] != 0.0;
+  for (size_t sl = 0; sl < a.state.pairs.slots(); ++sl) sticking += a.state.pairs.history_of(sl).tangential[0] != 0.0;
   for (const ContactHistory& h : a.state.wall_history) on_floor += h.tangential[0] != 0.0;
   ASSERT_GT(sticking, 5);
   ASSERT_GT(on_floor, 0);
@@ -128,7 +129,10 @@ TEST(Checkpoint, RollingSpringAndShapedDrumStepInLockstep) {
   }
   advance(a.model, a.state, 3000);
   int springs = 0, wall_springs = 0;
-  for (const ContactHistory& h : a.state.pairs.history) springs += h.rolling[0] != 0.0 || h.rolling[2] != 0.0;
+  for (size_t sl = 0; sl < a.state.pairs.slots(); ++sl) {
+    const ContactHistory& h = a.state.pairs.history_of(sl);
+    springs += h.rolling[0] != 0.0 || h.rolling[2] != 0.0;
+  }
   for (const ContactHistory& h : a.state.drum_history) wall_springs += h.rolling[2] != 0.0;
   ASSERT_GT(springs, 5);
   ASSERT_GT(wall_springs, 0);

@@ -1,6 +1,6 @@
-// The Verlet half list against an O(N^2) brute-force search; history carried
-// across rebuilds; no contact missed by the step; bit-identical results on
-// 1 and 2 threads.
+// The Verlet half list against an O(N^2) brute-force search; open contacts
+// carried across rebuilds (the store put back in slot order, holes dropped); no contact missed by the step;
+// bit-identical results on 1 and 2 threads.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -74,8 +74,16 @@ PairSet brute_force(const Model& m, const Particles& p, double extra) {
 PairSet listed(const PairList& L, size_t n) {
   PairSet pairs;
   EXPECT_EQ(L.start.size(), n + 1);
-  EXPECT_EQ(L.history.size(), L.partner.size());
-  EXPECT_EQ(L.output.size(), L.partner.size());
+  EXPECT_EQ(L.contact.size(), L.partner.size());
+  EXPECT_EQ(L.output.size(), L.history.size());
+  // The store after a build: the empty contact, then the open contacts in slot order.
+  uint32_t entry = 0;
+  for (uint32_t c : L.contact) {
+    if (c != 0) {
+      EXPECT_EQ(c, ++entry) << "store not in slot order";
+    }
+  }
+  EXPECT_EQ(L.history.size(), entry + 1u);
   std::vector<int64_t> seen(L.partner.size(), 0);
   for (size_t i = 0; i < n; ++i) {
     for (int64_t s = L.start[i]; s < L.start[i + 1]; ++s) {
@@ -135,17 +143,27 @@ TEST_P(ListMatchesBruteForce, AcrossRebuildsWithHistoryCarried) {
   std::normal_distribution<double> step(0.0, 0.15 * r_min);
   int64_t carried = 0, fresh = 0;
   for (int round = 0; round < 6; ++round) {
-    // Mark every slot's history with its pair's identity.
+    // Open a contact in every other slot (the rest stay apart), its history
+    // marked with its pair's identity; the store then is out of slot order
+    // (a kept contact of the last build, then the new ones).
     for (int32_t i = 0; i < n; ++i)
       for (int64_t s = L.start[i]; s < L.start[i + 1]; ++s) {
-        ContactHistory& h = L.history[s];
+        if ((i + L.partner[s]) % 2 != round % 2) continue;
+        ContactHistory& h = L.open(s) ? L.history_of(s) : L.open_contact(s, ContactHistory{});
         h.normal_force = i * 100000.0 + L.partner[s];
         h.max_overlap = 1.0 + i;
         h.tangential[2] = -1.0 * L.partner[s];
         h.path = 2;
         h.sliding = 1;
       }
-    const PairSet before = listed(L, p.size());
+    // Close some (their entries become holes the rebuild drops).
+    for (int32_t i = 0; i < n; ++i)
+      for (int64_t s = L.start[i]; s < L.start[i + 1]; ++s)
+        if ((7 * i + L.partner[s]) % 5 == 0) L.contact[s] = 0;
+    PairSet before;
+    for (int32_t i = 0; i < n; ++i)
+      for (int64_t s = L.start[i]; s < L.start[i + 1]; ++s)
+        if (L.open(s)) before.insert({i, L.partner[s]});
     // Random walk; open axes drift freely, periodic ones are wrapped by the build.
     for (int32_t i = 0; i < n; ++i) {
       p.x[i] += step(rng);
@@ -163,7 +181,7 @@ TEST_P(ListMatchesBruteForce, AcrossRebuildsWithHistoryCarried) {
     for (int32_t i = 0; i < n; ++i)
       for (int64_t s = L.start[i]; s < L.start[i + 1]; ++s) {
         const int32_t j = L.partner[s];
-        const ContactHistory& h = L.history[s];
+        const ContactHistory& h = L.history_of(s);
         if (before.count({i, j})) {
           ++carried;
           EXPECT_EQ(h.normal_force, i * 100000.0 + j);
@@ -173,6 +191,7 @@ TEST_P(ListMatchesBruteForce, AcrossRebuildsWithHistoryCarried) {
           EXPECT_EQ(h.sliding, 1);
         } else {
           ++fresh;
+          EXPECT_FALSE(L.open(s));
           const ContactHistory zero{};
           EXPECT_EQ(std::memcmp(&h, &zero, sizeof h), 0) << "new pair " << i << "," << j << " not zeroed";
         }

@@ -83,19 +83,17 @@ void expect_same_state_by_id(const State& a, const State& b) {
   int64_t open = 0;
   for (size_t i = 0; i < n; ++i)
     for (int64_t sl = L.start[i]; sl < L.start[i + 1]; ++sl) {
-      if (L.history[sl].max_overlap == 0.0) continue;
+      if (!L.open(sl)) continue;
       ++open;
       const int32_t u = at[p.id[i]], v = at[p.id[L.partner[sl]]];
       const int64_t t = M.find(u, v);
       ASSERT_GE(t, 0) << "open contact of ids " << p.id[i] << ", " << p.id[L.partner[sl]] << " lost";
       const bool turned = u > v;
-      EXPECT_TRUE(same_bytes(turned ? mirrored(L.history[sl]) : L.history[sl], M.history[t]));
-      EXPECT_TRUE(same_bytes(turned ? mirrored(L.output[sl]) : L.output[sl], M.output[t]));
-      EXPECT_EQ(M.active[t], 1);
+      ASSERT_TRUE(M.open(t));
+      EXPECT_TRUE(same_bytes(turned ? mirrored(L.history_of(sl)) : L.history_of(sl), M.history_of(t)));
+      EXPECT_TRUE(same_bytes(turned ? mirrored(L.output_of(sl)) : L.output_of(sl), M.output_of(t)));
     }
-  int64_t open_b = 0;
-  for (const ContactHistory& h : M.history) open_b += h.max_overlap != 0.0;
-  EXPECT_EQ(open, open_b);
+  EXPECT_EQ(open, static_cast<int64_t>(M.open_contacts()));
   ASSERT_EQ(M.reverse_slot.size(), M.partner.size());
   // Walls, drum, loads, wetting, bonds: per id.
   ASSERT_EQ(a.wall_history.size(), b.wall_history.size());

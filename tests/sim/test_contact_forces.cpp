@@ -32,8 +32,7 @@ void expect_next_step_forces(const Model& m, const State& s) {
     EXPECT_EQ(c.torque[i].y, q.ty[i]) << "particle " << i;
     EXPECT_EQ(c.torque[i].z, q.tz[i]) << "particle " << i;
   }
-  int64_t touching = 0;
-  for (uint8_t a : next.pairs.active) touching += a;
+  const auto touching = static_cast<int64_t>(next.pairs.open_contacts());
   EXPECT_EQ(static_cast<int64_t>(c.pairs.size()), touching);
   Vec3 load;
   double axial = 0.0;

@@ -60,7 +60,7 @@ EnergyRun run_bed(double scale) {
   EnergyRun r{0.0, 0.0, 0.0};
   for (int64_t k = 0; k < steps; k += every) {
     advance(m, b.state, every);
-    for (uint8_t a : b.state.pairs.active) r.contacts += a;
+    r.contacts += static_cast<double>(b.state.pairs.open_contacts());
     const double dev = (total_energy(m, b.state) - e0) / e0;
     r.worst = std::max(r.worst, std::fabs(dev));
     r.drift += (k < steps / 2 ? -dev : dev) / double(steps / every / 2);
