@@ -29,7 +29,6 @@ test: build
 	OMP_NUM_THREADS=1 OMP_WAIT_POLICY=passive ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
 demo: build
-	@scripts/install-deps.sh --demo
 	@scripts/demo.sh $(BUILD)/drumdem $(DEMO_OUT)
 
 sanitize: deps

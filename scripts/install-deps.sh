@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Install the Debian packages drumdem builds and runs with, only those that
 # are missing. Safe to run repeatedly; quiet when nothing is missing.
-# --demo adds what the demo uses beyond the build: ffmpeg (movies).
+# ffmpeg: movies (`drumdem render --movie`), and the test that makes one.
 # python3-numpy, -h5py and -matplotlib: the Python reader and the plots and
 # report of `drumdem analyze`; chromium: the test that opens the report.
 set -euo pipefail
@@ -11,9 +11,8 @@ packages=(
   libgtest-dev libbenchmark-dev
   libtomlplusplus-dev libcli11-dev libfmt-dev
   libhdf5-dev libcairo2-dev
-  python3 python3-numpy python3-h5py python3-matplotlib chromium
+  python3 python3-numpy python3-h5py python3-matplotlib chromium ffmpeg
 )
-[ "${1:-}" = "--demo" ] && packages+=(ffmpeg)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -206,8 +206,9 @@ TEST(RenderCommand, MovieIsTheFramesPipedThroughFfmpeg) {
   EXPECT_NE(failed.notes[0].find("ffmpeg failed (status 3)"), std::string::npos) << failed.notes[0];
 }
 
-TEST(RenderCommand, AMovieIsARealH264FileWhenFfmpegIsInstalled) {
-  if (find_on_path("ffmpeg").empty()) GTEST_SKIP() << ffmpeg_missing;
+TEST(RenderCommand, AMovieIsARealH264File) {
+  // ffmpeg is one of drumdem's dependencies (scripts/install-deps.sh, run by make test).
+  ASSERT_FALSE(find_on_path("ffmpeg").empty()) << ffmpeg_missing;
   const fs::path run = tiny_run(scratch_dir());
   RenderRunOptions o;
   o.frames = parse_frame_selection("all");
