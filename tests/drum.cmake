@@ -30,9 +30,12 @@ add_test(NAME cli.fuzz_runs_sample
 add_test(NAME cli.kill_anywhere
          COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/cli/kill_anywhere_test.sh $<TARGET_FILE:drumdem> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.faults COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/cli/faults_test.sh $<TARGET_FILE:drumdem>)
-add_test(NAME cli.wait_policy COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/cli/wait_policy_test.sh $<TARGET_FILE:drumdem>)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")  # libgomp's GOMP_SPINCOUNT (src/cli/wait_policy.cpp)
+  add_test(NAME cli.wait_policy COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/cli/wait_policy_test.sh $<TARGET_FILE:drumdem>)
+  set_tests_properties(cli.wait_policy PROPERTIES TIMEOUT 300)
+endif()
 add_test(NAME cli.fuzz_seeds
          COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/cli/fuzz_seeds_test.sh $<TARGET_FILE:drumdem> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.resume_after_sigkill cli.bad_scenarios cli.run_directory cli.analyze cli.analyze_3d
-                     cli.fuzz_runs_sample cli.kill_anywhere cli.faults cli.fuzz_seeds cli.wait_policy PROPERTIES TIMEOUT 300)
+                     cli.fuzz_runs_sample cli.kill_anywhere cli.faults cli.fuzz_seeds PROPERTIES TIMEOUT 300)
 add_dependencies(drumdem_drum_tests drumdem)
