@@ -124,26 +124,28 @@ template <bool Rolling>
   MdBatch& batch = loop.batch;
   // Laws evaluated in lanes are queued after their normal step; the
   // others take the generic path, out of line.
-  with_law<TangentialLaws>(pp.laws.tangential, [&]<class TL>() __attribute__((always_inline)) {
-    if constexpr (TL::lanes) {
-      with_law<NormalLaws>(pp.laws.normal, [&]<class NL>() __attribute__((always_inline)) {
-        if (!contact_holds<NL>(pp, geo, h)) {
-          close_pair_contact(L, sl);
-          return;
-        }
-        const NormalStep ns = NL::step(pp, geo, h);
-        batch.add(pp, h, L.output[c], nrm, geo.relative_velocity, geo.effective_mass, ns);
-        if (Rolling && pp.laws.rolling != 0) batch.add_rolling(pp, geo, h);  // in the same lanes
-        if (batch.count == kLanes) {
-          md_contact_batch(batch, loop.dt);
-          if constexpr (Rolling) rolling_contact_batch(batch, loop.dt);
-          batch.count = 0;
+  with_law<TangentialLaws>(
+      pp.laws.tangential, [&]<class TL>() __attribute__((always_inline)) {
+        if constexpr (TL::lanes) {
+          with_law<NormalLaws>(
+              pp.laws.normal, [&]<class NL>() __attribute__((always_inline)) {
+                if (!contact_holds<NL>(pp, geo, h)) {
+                  close_pair_contact(L, sl);
+                  return;
+                }
+                const NormalStep ns = NL::step(pp, geo, h);
+                batch.add(pp, h, L.output[c], nrm, geo.relative_velocity, geo.effective_mass, ns);
+                if (Rolling && pp.laws.rolling != 0) batch.add_rolling(pp, geo, h);  // in the same lanes
+                if (batch.count == kLanes) {
+                  md_contact_batch(batch, loop.dt);
+                  if constexpr (Rolling) rolling_contact_batch(batch, loop.dt);
+                  batch.count = 0;
+                }
+              });
+        } else {
+          other_pair_contact(pp, geo, loop.dt, L, sl);
         }
       });
-    } else {
-      other_pair_contact(pp, geo, loop.dt, L, sl);
-    }
-  });
 }
 
 // The contacts left in the batch, one lane at a time (the same bits).
@@ -167,12 +169,7 @@ inline void own_slot_sum(Particles& p, const PairList& L, int64_t i) {
     f += o.force;
     t += o.moment;
   }
-  p.fx[i] = f.x;
-  p.fy[i] = f.y;
-  p.fz[i] = f.z;
-  p.tx[i] = t.x;
-  p.ty[i] = t.y;
-  p.tz[i] = t.z;
+  p.set_force_torque(i, f, t);
 }
 
 // The pair contacts of particles [lo, hi): every slot (i, j) of their half

@@ -45,7 +45,10 @@ ParticleRange thread_range(const PairList& L, int64_t n, int t, int nt) {
     int64_t lo = 0, hi = n;  // first i with work(i) >= target
     while (lo < hi) {
       const int64_t mid = (lo + hi) / 2;
-      if (work(mid) < target) lo = mid + 1; else hi = mid;
+      if (work(mid) < target)
+        lo = mid + 1;
+      else
+        hi = mid;
     }
     return lo;
   };
@@ -279,12 +282,7 @@ void gather(const StepScene& k, int64_t lo, int64_t hi) {
       }
       m += mr;
     }
-    p.fx[i] = f.x;
-    p.fy[i] = f.y;
-    p.fz[i] = f.z;
-    p.tx[i] = m.x;
-    p.ty[i] = m.y;
-    p.tz[i] = m.z;
+    p.set_force_torque(i, f, m);
   }
 }
 

@@ -11,18 +11,18 @@
 namespace drumdem {
 
 struct Particles {
-  std::vector<double> x, y, z;        // position, m
-  std::vector<double> vx, vy, vz;     // velocity, m/s
-  std::vector<double> wx, wy, wz;     // angular velocity, rad/s
-  std::vector<double> fx, fy, fz;     // contact force sum this step, N
-  std::vector<double> tx, ty, tz;     // contact torque sum this step, N m
-  std::vector<double> radius;         // m
-  std::vector<double> mass;           // kg
-  std::vector<double> inv_mass;       // 1/kg
-  std::vector<double> inv_inertia;    // 1/(kg m^2); sphere: I = (2/5) m R^2 (also in 2D, thesis decision 16)
+  std::vector<double> x, y, z;             // position, m
+  std::vector<double> vx, vy, vz;          // velocity, m/s
+  std::vector<double> wx, wy, wz;          // angular velocity, rad/s
+  std::vector<double> fx, fy, fz;          // contact force sum this step, N
+  std::vector<double> tx, ty, tz;          // contact torque sum this step, N m
+  std::vector<double> radius;              // m
+  std::vector<double> mass;                // kg
+  std::vector<double> inv_mass;            // 1/kg
+  std::vector<double> inv_inertia;         // 1/(kg m^2); sphere: I = (2/5) m R^2 (also in 2D, thesis decision 16)
   std::vector<double> wet_surface_energy;  // gamma_w, J/m^2: binder picked up in spray zones (thesis 6.2); 0 dry
-  std::vector<int32_t> material;      // index into Model::materials
-  std::vector<int32_t> id;            // user-facing particle number (input order)
+  std::vector<int32_t> material;           // index into Model::materials
+  std::vector<int32_t> id;                 // user-facing particle number (input order)
 
   size_t size() const { return x.size(); }
   Vec3 position(size_t i) const { return {x[i], y[i], z[i]}; }
@@ -30,6 +30,14 @@ struct Particles {
   Vec3 spin(size_t i) const { return {wx[i], wy[i], wz[i]}; }
   Vec3 force(size_t i) const { return {fx[i], fy[i], fz[i]}; }
   Vec3 torque(size_t i) const { return {tx[i], ty[i], tz[i]}; }
+  void set_force_torque(size_t i, Vec3 f, Vec3 t) {
+    fx[i] = f.x;
+    fy[i] = f.y;
+    fz[i] = f.z;
+    tx[i] = t.x;
+    ty[i] = t.y;
+    tz[i] = t.z;
+  }
   double inertia(size_t i) const { return 1.0 / inv_inertia[i]; }
   // A bead of the drum's wall layer (model/drum.hpp: WallLayer): infinite
   // mass and inertia (it is part of the drum), moved with the drum, not
