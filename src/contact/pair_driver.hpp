@@ -99,7 +99,9 @@ template <bool Rolling>
   const bool bead = loop.layer && (o.fixed || p.fixed(j));
   if (bead && o.fixed && p.fixed(j)) return;
   if (c == 0) {  // opens this step: an entry first (open_pending), then the laws
-    pending->push_back({static_cast<int32_t>(o.i), static_cast<uint32_t>(sl)});
+    // (The second pass, opened_pair_contacts, passes no list: its slots all
+    // have entries by then.)
+    if (pending != nullptr) pending->push_back({static_cast<int32_t>(o.i), static_cast<uint32_t>(sl)});
     return;
   }
   const Vec3 nrm{dx * inv_d, dy * inv_d, dz * inv_d};
