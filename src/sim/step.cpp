@@ -314,12 +314,7 @@ void boundaries(const StepScene& k, const StepCoefficients& c, int64_t lo, int64
       drum_contacts(model, *k.drum, c.drum_speed, s.drum_angle, p, i, k.dt, &s.drum_history[h], &s.drum_active[h], f, m,
                     s.drum_load[i]);
     }
-    p.fx[i] += f.x;
-    p.fy[i] += f.y;
-    p.fz[i] += f.z;
-    p.tx[i] += m.x;
-    p.ty[i] += m.y;
-    p.tz[i] += m.z;
+    p.add_force_torque(i, f, m);
   }
 }
 

@@ -38,6 +38,14 @@ struct Particles {
     ty[i] = t.y;
     tz[i] = t.z;
   }
+  void add_force_torque(size_t i, Vec3 f, Vec3 t) {
+    fx[i] += f.x;
+    fy[i] += f.y;
+    fz[i] += f.z;
+    tx[i] += t.x;
+    ty[i] += t.y;
+    tz[i] += t.z;
+  }
   double inertia(size_t i) const { return 1.0 / inv_inertia[i]; }
   // A bead of the drum's wall layer (model/drum.hpp: WallLayer): infinite
   // mass and inertia (it is part of the drum), moved with the drum, not
