@@ -10,6 +10,8 @@
 #include <fmt/format.h>
 #include <fstream>
 #include <numbers>
+#include <numeric>
+#include <random>
 #include <sstream>
 
 #include "bench/lammps_export.hpp"
@@ -17,6 +19,7 @@
 #include "core/error.hpp"
 #include "granulation/granulation.hpp"
 #include "io/checkpoint.hpp"
+#include "neighbor/resort.hpp"
 #include "scenario/scenario.hpp"
 #include "sim/step.hpp"
 
@@ -164,6 +167,14 @@ SettledDrum settled_drum(const std::string& file) {
   return d;
 }
 
+void shuffle_particles(State& s, uint64_t seed) {
+  std::vector<int32_t> order(s.particles.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::shuffle(order.begin(), order.end(), std::mt19937_64(seed));
+  permute_state(s, order);
+  s.pair_list_stale = true;
+}
+
 BedBenchResult time_turning_drum(SettledDrum& d, const DrumBenchOptions& o) {
   const int saved_threads = omp_get_max_threads();
   omp_set_num_threads(std::max(1, o.threads));
@@ -171,6 +182,7 @@ BedBenchResult time_turning_drum(SettledDrum& d, const DrumBenchOptions& o) {
   State& s = d.state;
   override_laws(model, o.normal, o.tangential);
   if (o.sort_interval >= 0) model.sort_interval = o.sort_interval;
+  if (o.shuffle_seed > 0) shuffle_particles(s, o.shuffle_seed);
   if (!o.lammps_data.empty()) write_lammps_data(model, s, o.lammps_data);
   if (std::getenv("DRUMDEM_BENCH_VERBOSE")) {  // describe the settled bed on stderr
     double cy = 0, cz = 0;

@@ -28,6 +28,10 @@ struct DrumBenchOptions {
   std::string normal;       // override every pair's normal law after the settle ("": keep)
   std::string tangential;   // override every pair's tangential law after the settle ("": keep)
   std::string lammps_data;  // write the settled state as a LAMMPS data file here (bench/lammps_export.hpp)
+  // > 0: number the settled particles in a random order (this seed) before
+  // the spin-up, as a drum turned for many revolutions mixes the order the
+  // bed was built in (shuffle_particles); 0: keep the settled order.
+  uint64_t shuffle_seed = 0;
   // A scenario with sprays: true, the wet slice (its sprays on from the
   // spin-up, wetting and bonds every step, granulation/granulation.hpp);
   // false, the dry slice (no sprays).
@@ -47,6 +51,11 @@ struct SettledDrum {
   bool from_cache = false;
   double seconds = 0.0;  // wall-clock to settle or load, s
 };
+
+// Renumber the particles of s in a random order drawn from `seed` (every
+// particle-indexed part of the state follows, neighbor/resort.hpp); the
+// pair list is then stale. The bed is the same bed.
+void shuffle_particles(State& s, uint64_t seed);
 
 // Settle `file` (see above), or load it from the cache.
 SettledDrum settled_drum(const std::string& file);

@@ -57,11 +57,14 @@ std::string scenario_file(const std::string& name) {
 int bench_command(const BenchOptions& o) {
   if (o.particles < 50) throw Error("bench: --particles must be >= 50");
   if (o.steps < 1) throw Error("bench: --steps must be >= 1");
+  if (o.shuffle_seed < 0) throw Error("bench: --shuffle must be a seed >= 1 (0: keep the settled order)");
   const std::vector<int> threads = o.threads > 0 ? std::vector<int>{o.threads} : std::vector<int>{1, 2};
   if (o.bench_case == "bed") {
     if (!o.normal.empty() || !o.tangential.empty() || !o.lammps_data.empty() || o.spin_steps >= 0 ||
-        o.sort_interval >= 0)
-      throw Error("bench: --normal, --tangential, --lammps-data, --spin-steps and --sort-interval need a drum --case");
+        o.sort_interval >= 0 || o.shuffle_seed != 0)
+      throw Error(
+          "bench: --normal, --tangential, --lammps-data, --spin-steps, --sort-interval and --shuffle need a drum "
+          "--case");
     if (!o.json)
       fmt::print(
           "settled bed of spheres (thesis Table 3.6 sizes, E = 3 GPa, Thornton + Mindlin-Deresiewicz) on a "
@@ -77,6 +80,7 @@ int bench_command(const BenchOptions& o) {
     d.steps = o.steps;
     d.spin_steps = o.spin_steps;
     d.sort_interval = o.sort_interval;
+    d.shuffle_seed = static_cast<uint64_t>(o.shuffle_seed);
     d.normal = o.normal;
     d.tangential = o.tangential;
     d.lammps_data = o.lammps_data;

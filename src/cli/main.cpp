@@ -57,6 +57,9 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("--spin-steps", bench.spin_steps, "drum cases: untimed steps turning before the timed ones");
   bench_cmd->add_option("--sort-interval", bench.sort_interval,
                         "drum cases: re-sort the particles every N list builds, 0 never (default: the scenario's)");
+  bench_cmd->add_option("--shuffle", bench.shuffle_seed,
+                        "drum cases: number the settled particles in a random order (this seed) first, as many "
+                        "revolutions mix a bed's memory order");
   bench_cmd->add_option("--normal", bench.normal, "drum cases: every pair's normal law instead (e.g. hertz)");
   bench_cmd->add_option("--tangential", bench.tangential,
                         "drum cases: every pair's tangential law instead (e.g. mindlin_no_slip)");

@@ -140,6 +140,30 @@ TEST(DrumBench, SettleStageRunsOnceAndIsCached) {
   unsetenv("DRUMDEM_SCENE_CACHE");
 }
 
+// A shuffled bed is the same bed in another memory order: each particle
+// (by id) where it was, the same touching pairs, the order changed.
+TEST(DrumBench, ShuffledParticlesKeepTheBed) {
+  const SettledDrum d = prepared_slice();
+  SettledDrum s = d;
+  shuffle_particles(s.state, 7);
+  const Particles &a = d.state.particles, &b = s.state.particles;
+  ASSERT_EQ(a.size(), b.size());
+  std::vector<int64_t> at(a.size(), -1);
+  for (size_t k = 0; k < a.size(); ++k) at[static_cast<size_t>(a.id[k])] = static_cast<int64_t>(k);
+  size_t moved = 0;
+  for (size_t k = 0; k < b.size(); ++k) {
+    const int64_t i = at[static_cast<size_t>(b.id[k])];
+    ASSERT_GE(i, 0);
+    EXPECT_EQ(b.x[k], a.x[i]);
+    EXPECT_EQ(b.vy[k], a.vy[i]);
+    EXPECT_EQ(b.radius[k], a.radius[i]);
+    moved += static_cast<size_t>(i) != k;
+  }
+  EXPECT_GT(moved, a.size() * 9 / 10);
+  EXPECT_TRUE(s.state.pair_list_stale);
+  EXPECT_EQ(count_contacts(s.turning, s.state).pairs, count_contacts(d.turning, d.state).pairs);
+}
+
 TEST(DrumBench, LawOverrideReplacesEveryPairsLaws) {
   SettledDrum d = prepared_slice();
   override_laws(d.turning, "hertz", "mindlin_no_slip");
