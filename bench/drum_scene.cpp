@@ -231,6 +231,13 @@ BedBenchResult time_turning_drum(SettledDrum& d, const DrumBenchOptions& o) {
   r.steps = o.steps;
   r.particle_steps_per_second = double(n) * double(o.steps) / r.seconds;
   r.bytes_per_particle = double(s.bytes()) / double(n);
+  if (std::getenv("DRUMDEM_BENCH_VERBOSE")) {  // the arrays behind bytes_per_particle, on stderr
+    s.each_array([&](const char* name, size_t bytes) {
+      if (bytes > 0) fmt::print(stderr, "memory: {:<22} {:8.1f} B/particle\n", name, double(bytes) / double(n));
+    });
+    fmt::print(stderr, "memory: {} open pair contacts ({} store entries, capacity {}), {} drum slots\n",
+               s.pairs.open_contacts(), s.pairs.history.size(), s.pairs.history.capacity(), s.drum_load.size());
+  }
   r.peak_rss_per_particle = peak_rss_bytes() / double(n);
   // Touching by geometry (as the bed benchmark counts), drum contacts by flag.
   const int64_t touching = count_contacts(model, s).pairs;

@@ -30,8 +30,8 @@
 namespace drumdem {
 
 // The load one particle puts on the drum (force and torque, for the power
-// draw) is state/state.hpp's DrumLoad, stored per particle in
-// State::drum_load: the reaction of the particle's wall and cap contacts,
+// draw) is state/state.hpp's DrumLoad, stored per particle near the drum in
+// State::drum_load (at its drum slot, sim/drum_slots.hpp): the reaction of the particle's wall and cap contacts,
 // fx, fy, fz on the drum (N) and axial_torque on the drum about its axis
 // (+z, N m). Particles dragged by a drum turning at omega resist it:
 // axial_torque * omega < 0, and the motor supplies -axial_torque * omega (W).

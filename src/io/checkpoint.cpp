@@ -31,11 +31,11 @@ static_assert(sizeof(Particles) == 22 * vec, "new Particles field: add it to vis
 // Not saved, derived on restore (advance() rebuilds them when their sizes do
 // not match): PairList::output (each step writes an open contact's before
 // any read; zero on restore), State::wall_active and State::drum_active
-// (from the histories), State::drum_history_next and drum_active_next
-// (scratch of sim/drum_slots.cpp), PairList::thread_partners, carry_start,
+// (from the histories), State::drum_slot_next (scratch of
+// sim/drum_slots.cpp), PairList::thread_partners, carry_start,
 // carry, moved_to, thread_open (build scratch) and pending (step scratch).
 static_assert(sizeof(PairList) == 21 * vec + 8, "new PairList field: add it to visit_checkpoint_fields");
-static_assert(sizeof(State) == sizeof(Particles) + sizeof(PairList) + sizeof(Wetting) + 9 * vec + 8 + sizeof(RunProgress) + sizeof(RunTag) + 16 + 8 +
+static_assert(sizeof(State) == sizeof(Particles) + sizeof(PairList) + sizeof(Wetting) + 8 * vec + 8 + sizeof(RunProgress) + sizeof(RunTag) + 16 + 8 +
                                    sizeof(PhaseTimes),
               "new State field: add it to visit_checkpoint_fields");
 
@@ -174,7 +174,7 @@ std::string inconsistency(const State& s, const Header& h) {
   if (s.drum_history.size() != 3 * static_cast<size_t>(slots) &&
       s.drum_history.size() != 6 * static_cast<size_t>(slots))
     return "drum_history size";  // 3 a particle, or 6 with a prism or lifters (model/drum.hpp: drum_slots)
-  if (!s.drum_load.empty() && s.drum_load.size() != n) return "drum_load size";
+  if (!s.drum_load.empty() && s.drum_load.size() != static_cast<size_t>(slots)) return "drum_load size";
   const Wetting& w = s.wetting;
   if (!w.empty()) {
     if (w.spray.size() != n || w.spray_time.size() != n || w.dry_time.size() != n || w.zone_energy.size() != n ||

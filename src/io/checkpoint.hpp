@@ -1,7 +1,8 @@
 // Checkpoints: the explicit list of state fields needed to continue a run
 // bit for bit, in a raw little-endian binary file.
 //
-// Format version 7 (6 before the store of open contacts: a contact index
+// Format version 8 (7 before drum_load only for the particles near the drum,
+// one a drum slot; 6 before the store of open contacts: a contact index
 // per slot, histories only for open contacts, outputs not saved; 5 before
 // the rolling law's part of ContactHistory and PairOutput::rolling):
 //   "DRUMDEM CHECKPOINT\n" (19 B), u32 version, u64 particles, u64 pair slots,
@@ -15,7 +16,7 @@
 //   contact (u32 per slot: 0 apart, else its entry in history), history (the
 //   store: entry 0 the empty contact, then the open contacts and entries
 //   closed since the last build), x0 y0 z0; wall_history, drum_slot, drum_history (3, or 6 with a
-//   prism or lifters, per particle near the drum, sim/drum_slots.hpp), drum_load; wetting
+//   prism or lifters, per particle near the drum, sim/drum_slots.hpp), drum_load (one per drum slot); wetting
 //   (spray_time dry_time zone_energy spray inside residence passes), bonds.
 // The pair list's reverse index and the outputs (each open contact's is
 // written by the next step before it is read) are rebuilt on reading; its
@@ -29,7 +30,7 @@
 
 namespace drumdem {
 
-inline constexpr uint32_t checkpoint_version = 7;
+inline constexpr uint32_t checkpoint_version = 8;
 
 // Write to "<path>.tmp", fsync, rename over path. Throws Error naming the file.
 void write_checkpoint(const std::filesystem::path& path, const State& state);

@@ -21,7 +21,8 @@ void permute_blocks(std::vector<T>& v, const std::vector<int32_t>& order) {
 
 // The drum's slots renumbered in the new particle order (the order
 // sim/drum_slots.cpp gives them, which a checkpoint checks), each kept
-// particle's histories and flags moved with it.
+// particle's histories, flags and load moved with it (through copies: a
+// re-sort allocates).
 void permute_drum_slots(State& s, const std::vector<int32_t>& order) {
   const size_t n = order.size();
   if (s.drum_slot.size() != n) return;  // no drum (advance keeps one slot entry a particle with a drum)
@@ -29,25 +30,24 @@ void permute_drum_slots(State& s, const std::vector<int32_t>& order) {
       static_cast<size_t>(std::count_if(s.drum_slot.begin(), s.drum_slot.end(), [](int32_t k) { return k >= 0; }));
   if (kept == 0) return;
   const size_t m = s.drum_history.size() / kept;  // histories a particle keeps (3, or 6 with a shape)
-  std::vector<ContactHistory>& history = s.drum_history_next;
-  std::vector<uint8_t>& active = s.drum_active_next;
-  history.clear();
-  active.clear();
-  const bool flags = s.drum_active.size() == s.drum_history.size();
+  const std::vector<ContactHistory> history = s.drum_history;
+  const std::vector<uint8_t> active = s.drum_active;
+  const std::vector<DrumLoad> load = s.drum_load;
+  const bool flags = active.size() == history.size(), loads = load.size() == kept;
   std::vector<int32_t> slot(n, -1);
-  int32_t next = 0;
+  size_t next = 0;
   for (size_t k = 0; k < n; ++k) {
     const int32_t old = s.drum_slot[order[k]];
     if (old < 0) continue;
-    slot[k] = next++;
+    const size_t from = static_cast<size_t>(old);
     for (size_t c = 0; c < m; ++c) {
-      history.push_back(s.drum_history[m * static_cast<size_t>(old) + c]);
-      if (flags) active.push_back(s.drum_active[m * static_cast<size_t>(old) + c]);
+      s.drum_history[m * next + c] = history[m * from + c];
+      if (flags) s.drum_active[m * next + c] = active[m * from + c];
     }
+    if (loads) s.drum_load[next] = load[from];
+    slot[k] = static_cast<int32_t>(next++);
   }
   std::swap(s.drum_slot, slot);
-  std::swap(s.drum_history, history);
-  if (flags) std::swap(s.drum_active, active);
 }
 
 void permute_wetting(Wetting& w, const std::vector<int32_t>& order) {
@@ -159,7 +159,6 @@ void permute_state(State& s, const std::vector<int32_t>& order) {
   permute_blocks(s.wall_history, order);  // [wall * N + particle]
   permute_blocks(s.wall_active, order);
   permute_drum_slots(s, order);
-  if (s.drum_load.size() == n) permute_blocks(s.drum_load, order);
   permute_wetting(s.wetting, order);
   permute_bonds(s.bonds, inverse);
 }

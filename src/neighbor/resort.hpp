@@ -40,7 +40,7 @@ inline constexpr int64_t kSortInterval = 10;
 // Renumber every particle-indexed part of the state: new particle k is old
 // particle order[k] (a permutation). Particles (ids travel with them), the
 // pair list (permute_pair_list), the plane walls' histories, the drum's
-// slots (renumbered in the new particle order) and histories, the drum
+// slots (renumbered in the new particle order) with their histories and
 // loads, the wetting arrays and the bonds (their pairs renamed, i < j, and
 // sorted again).
 void permute_state(State& state, const std::vector<int32_t>& order);

@@ -191,6 +191,8 @@ StepScene step_scene(const Model& model, State& s) {
   if (s.wall_active.size() != s.wall_history.size() || s.drum_active.size() != s.drum_history.size())
     derive_wall_active(s);
   if (drum && s.drum_slot.size() != p.size()) assign_drum_slots(model, s);
+  if (drum && s.drum_load.size() * static_cast<size_t>(k.drum_slot_count) != s.drum_history.size())
+    s.drum_load.assign(s.drum_history.size() / static_cast<size_t>(k.drum_slot_count), DrumLoad{});  // a restored state
   return k;
 }
 
@@ -292,7 +294,7 @@ void gather(const StepScene& k, int64_t lo, int64_t hi) {
 void wall_layer_loads(const StepScene& k) {
 #pragma omp for schedule(static)
   for (int64_t i = 0; i < k.n; ++i)
-    if (k.p.fixed(i)) k.s.drum_load[i] = wall_bead_load(*k.drum, k.p, k.L, i);
+    if (k.p.fixed(i)) k.s.drum_load[k.s.drum_slot[i]] = wall_bead_load(*k.drum, k.p, k.L, i);  // a bead has a slot
 }
 
 // Boundaries, particles [lo, hi): plane walls and the drum (wall, caps,
@@ -312,7 +314,7 @@ void boundaries(const StepScene& k, const StepCoefficients& c, int64_t lo, int64
     if (k.drum && s.drum_slot[i] >= 0) {  // near the drum (sim/drum_slots.hpp)
       const size_t h = k.drum_slot_count * static_cast<size_t>(s.drum_slot[i]);
       drum_contacts(model, *k.drum, c.drum_speed, s.drum_angle, p, i, k.dt, &s.drum_history[h], &s.drum_active[h], f, m,
-                    s.drum_load[i]);
+                    s.drum_load[s.drum_slot[i]]);
     }
     p.add_force_torque(i, f, m);
   }
@@ -408,7 +410,6 @@ void prepare(const Model& model, State& s) {
   s.drum_slot.clear();
   s.drum_history.clear();
   s.drum_active.clear();
-  s.drum_load.assign(model.drum ? p.size() : 0, DrumLoad{});
   build_pair_list(model, p, s.pairs);
   assign_drum_slots(model, s);
   s.pair_list_stale = false;
@@ -423,7 +424,6 @@ void adopt(const Model& model, State& s) {
     s.drum_history.clear();
   }
   derive_wall_active(s);
-  s.drum_load.assign(model.drum ? n : 0, DrumLoad{});
   build_pair_list(model, s.particles, s.pairs);  // carries the pair history
   assign_drum_slots(model, s);                   // carries the drum history
   s.pair_list_stale = false;

@@ -61,13 +61,9 @@ void PairList::open_pending(int threads) {
 }
 
 size_t PairList::bytes() const {
-  auto b = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  size_t scratch = b(thread_partners) + b(pending);
-  for (const auto& t : thread_partners) scratch += b(t);
-  for (const auto& t : pending) scratch += b(t);
-  return b(start) + b(partner) + b(contact) + b(history) + b(output) + b(reverse_start) + b(reverse_slot) + b(x0) +
-         b(y0) + b(z0) + b(next_start) + b(next_partner) + b(carry_start) + b(carry) + b(moved_to) + b(thread_open) +
-         b(cell_start) + b(cell_particles) + b(particle_cell) + scratch;
+  size_t total = 0;
+  each_array([&](const char*, size_t b) { total += b; });
+  return total;
 }
 
 }  // namespace drumdem

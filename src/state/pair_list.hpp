@@ -98,7 +98,38 @@ struct PairList {
   // consecutive particle ranges, so this is slot order), each a zero
   // history. No allocation once the store's capacity has grown.
   void open_pending(int threads);
+  // Each array's name and capacity in bytes, f(name, bytes); bytes() is
+  // their sum.
+  template <class F>
+  void each_array(F&& f) const;
   size_t bytes() const;
 };
+
+template <class F>
+void PairList::each_array(F&& f) const {
+  const auto b = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+  f("pairs.start", b(start));
+  f("pairs.partner", b(partner));
+  f("pairs.contact", b(contact));
+  f("pairs.history", b(history));
+  f("pairs.output", b(output));
+  f("pairs.reverse_start", b(reverse_start));
+  f("pairs.reverse_slot", b(reverse_slot));
+  f("pairs.x0 y0 z0", b(x0) + b(y0) + b(z0));
+  f("pairs.next_start", b(next_start));
+  f("pairs.next_partner", b(next_partner));
+  f("pairs.carry_start", b(carry_start));
+  f("pairs.carry", b(carry));
+  f("pairs.moved_to", b(moved_to));
+  f("pairs.thread_open", b(thread_open));
+  size_t partners = b(thread_partners), opened = b(pending);
+  for (const auto& t : thread_partners) partners += b(t);
+  for (const auto& t : pending) opened += b(t);
+  f("pairs.thread_partners", partners);
+  f("pairs.pending", opened);
+  f("pairs.cell_start", b(cell_start));
+  f("pairs.cell_particles", b(cell_particles));
+  f("pairs.particle_cell", b(particle_cell));
+}
 
 }  // namespace drumdem

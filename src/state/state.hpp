@@ -52,16 +52,15 @@ struct State {
   // adopt and advance whenever its size does not match.
   std::vector<uint8_t> wall_active;
   // Drum contacts only for particles near the drum (sim/drum_slots.hpp):
-  // drum_slot[i] is particle i's place in drum_history, or -1 while it is
-  // away from the drum wall and caps.
+  // drum_slot[i] is particle i's place in drum_history and drum_load, or -1
+  // while it is away from the drum wall and caps (a wall bead always has one).
   std::vector<int32_t> drum_slot;            // [particle]
   std::vector<ContactHistory> drum_history;  // [3 * drum_slot[i] + k]: k = 0 drum wall, 1 lower cap, 2 upper cap
   // 1 B per drum_history entry, as wall_active: the step reads a drum contact's
   // history only while it is live. Derived (normal_force or max_overlap != 0).
   std::vector<uint8_t> drum_active;
-  std::vector<ContactHistory> drum_history_next;  // scratch of assign_drum_slots (not state)
-  std::vector<uint8_t> drum_active_next;          // scratch of assign_drum_slots (not state)
-  std::vector<DrumLoad> drum_load;           // [particle], this step's loads on the drum (not history); zero without contact
+  std::vector<DrumLoad> drum_load;     // [drum_slot[i]], this step's loads on the drum (not history); zero without contact
+  std::vector<int32_t> drum_slot_next;  // scratch of assign_drum_slots: the new slots (not state)
   Wetting wetting;                           // spray zones' work on the particles (empty without sprays)
   std::vector<Bond> bonds;                   // bonded contacts, sorted by (i, j) (granulation/bonds.hpp)
   double drum_angle = 0.0;                   // rad turned by the drum since t = 0
@@ -72,13 +71,28 @@ struct State {
   bool pair_list_stale = true;               // a particle moved more than skin/2 since the last build
   PhaseTimes timing;
 
+  // Each array's name and capacity in bytes, f(name, bytes), scratch
+  // included; bytes() is their sum (bench's bytes_per_particle).
+  template <class F>
+  void each_array(F&& f) const {
+    const auto b = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+    f("particles", particles.bytes());
+    pairs.each_array(f);
+    f("wall_history", b(wall_history));
+    f("wall_active", b(wall_active));
+    f("drum_slot", b(drum_slot));
+    f("drum_history", b(drum_history));
+    f("drum_active", b(drum_active));
+    f("drum_load", b(drum_load));
+    f("drum_slot_next", b(drum_slot_next));
+    f("wetting", b(wetting.spray_time) + b(wetting.dry_time) + b(wetting.zone_energy) + b(wetting.spray) +
+                     b(wetting.inside) + b(wetting.residence) + b(wetting.passes));
+    f("bonds", b(bonds));
+  }
   size_t bytes() const {
-    return particles.bytes() + pairs.bytes() +
-           (wall_history.capacity() + drum_history.capacity() + drum_history_next.capacity()) * sizeof(ContactHistory) +
-           wall_active.capacity() + drum_active.capacity() + drum_active_next.capacity() +
-           drum_slot.capacity() * sizeof(int32_t) + drum_load.capacity() * sizeof(DrumLoad) +
-           bonds.capacity() * sizeof(Bond) + wetting.spray.capacity() * (3 * sizeof(double) + 2 * sizeof(int32_t)) +
-           wetting.residence.capacity() * (sizeof(double) + sizeof(int32_t));
+    size_t total = 0;
+    each_array([&](const char*, size_t b) { total += b; });
+    return total;
   }
 };
 

@@ -17,6 +17,7 @@
 #include "io/run_reader.hpp"
 #include "scenario/scenario.hpp"
 #include "sim/contact_forces.hpp"
+#include "sim/drum_slots.hpp"
 #include "sim/step.hpp"
 #include "support/scenario_texts.hpp"
 
@@ -118,8 +119,10 @@ TEST(WallLayer, DrumLoadIsMinusWhatTheBedGetsFromTheBeads) {
   double axial = 0.0;
   for (size_t i = 0; i < p.size(); ++i) {
     if (s.particles.fixed(i)) {
-      load += Vec3{s.drum_load[i].fx, s.drum_load[i].fy, s.drum_load[i].fz};
-      axial += s.drum_load[i].axial_torque;
+      const DrumLoad* l = drum_load_of(s, i);  // every wall bead has a drum slot
+      ASSERT_NE(l, nullptr) << "wall bead " << i;
+      load += Vec3{l->fx, l->fy, l->fz};
+      axial += l->axial_torque;
     } else {
       p1 += s.particles.mass[i] * s.particles.velocity(i);
     }

@@ -3,6 +3,7 @@
 // others none, and a checkpoint carries the slots.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "io/checkpoint.hpp"
@@ -38,12 +39,11 @@ void expect_slots_cover_contacts(bool caps) {
         ++touching_seen;
         ASSERT_NE(h, nullptr) << "particle " << i << " touches the drum without its histories, step " << s.step;
       }
-      if (!h) {
-        EXPECT_EQ(s.drum_load[i].axial_torque, 0.0) << i;
-      }
+      EXPECT_EQ(h == nullptr, drum_load_of(s, i) == nullptr) << i;  // a load where the histories are
     }
     EXPECT_EQ(s.drum_history.size(), 3 * size_t(slots));
     EXPECT_EQ(s.drum_active.size(), 3 * size_t(slots));
+    EXPECT_EQ(s.drum_load.size(), size_t(slots));
     slots_max = std::max(slots_max, slots);
   }
   EXPECT_GT(touching_seen, 0);
@@ -96,6 +96,73 @@ TEST(DrumSlots, PerParticleHistoriesAreReadAsOneSlotEach) {
   assign_drum_slots(b.model, s);
   EXPECT_EQ(s.drum_slot, slots);
   EXPECT_EQ(drum_histories(s, marked)[0].normal_force, per_particle[3 * marked].normal_force);
+}
+
+// The slots reassigned in place (sim/drum_slots.cpp): particles leave the
+// drum's reach and others come into it, before and after the kept ones, so
+// blocks of histories move both down and up; each kept particle's
+// histories follow it, a newcomer's are zero, and a particle whose drum
+// contact is open keeps its slot away from the drum.
+TEST(DrumSlots, ReassignmentInPlaceCarriesEachParticlesHistories) {
+  test::Bed b = test::drum_bed(3.0, 7, false);
+  advance(b.model, b.state, 2000);
+  State& s = b.state;
+  Particles& p = s.particles;
+  const Drum& d = *b.model.drum;
+  const size_t n = p.size();
+  // Each kept particle's histories tagged by its index (no contact live).
+  std::vector<bool> had(n, false);
+  for (size_t i = 0; i < n; ++i) {
+    if (s.drum_slot[i] < 0) continue;
+    had[i] = true;
+    for (int k = 0; k < 3; ++k) {
+      ContactHistory h{};
+      h.tangential[0] = static_cast<double>(i) + 0.25 * k;
+      s.drum_history[3 * size_t(s.drum_slot[i]) + k] = h;
+      s.drum_active[3 * size_t(s.drum_slot[i]) + k] = 0;
+    }
+  }
+  std::vector<size_t> kept_before;
+  for (size_t i = 0; i < n; ++i)
+    if (had[i]) kept_before.push_back(i);
+  ASSERT_GE(kept_before.size(), 8u);
+  // The first kept particle leaves (the next ones move down), the third
+  // keeps its slot by an open wall contact away from the drum, and past the
+  // middle kept one every odd particle comes within reach of the wall (the
+  // kept ones there move up).
+  const size_t held = kept_before[2], middle = kept_before[kept_before.size() / 2];
+  s.drum_history[3 * size_t(s.drum_slot[held])].max_overlap = 1e-6;
+  s.drum_active[3 * size_t(s.drum_slot[held])] = 1;
+  std::vector<bool> near(n);
+  for (size_t i = 0; i < n; ++i) {
+    near[i] = i == held ? false : i <= middle ? had[i] && i != kept_before[0] : had[i] || i % 2 == 1;
+    // Within reach: inside the skin of the wall, not touching; else the middle.
+    const double rho = near[i] ? d.radius - p.radius[i] - 0.5 * b.model.skin : 0.2 * d.radius;
+    const double angle = 0.1 * static_cast<double>(i);
+    p.x[i] = d.centre_x + rho * std::cos(angle);
+    p.y[i] = d.centre_y + rho * std::sin(angle);
+  }
+  const std::vector<int32_t> before = s.drum_slot;
+  assign_drum_slots(b.model, s);
+  int down = 0, up = 0, kept = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const ContactHistory* h = drum_histories(s, i);
+    ASSERT_EQ(h != nullptr, near[i] || i == held) << "particle " << i;
+    if (!h) continue;
+    ++kept;
+    ASSERT_NE(drum_load_of(s, i), nullptr);
+    if (had[i]) {
+      down += s.drum_slot[i] < before[i];
+      up += s.drum_slot[i] > before[i];
+    }
+    for (int k = 0; k < 3; ++k)
+      EXPECT_EQ(h[k].tangential[0], had[i] ? static_cast<double>(i) + 0.25 * k : 0.0) << "particle " << i << ", " << k;
+  }
+  EXPECT_EQ(drum_histories(s, held)[0].max_overlap, 1e-6);
+  EXPECT_EQ(s.drum_history.size(), 3 * size_t(kept));
+  EXPECT_EQ(s.drum_load.size(), size_t(kept));
+  EXPECT_GT(down, 0);
+  EXPECT_GT(up, 0);
 }
 
 }  // namespace

@@ -76,7 +76,7 @@ TEST_F(SettledBed22, WallForceSumIsTheBedWeight) {
   ASSERT_TRUE(m.drum.has_value());
   const State& s = *state_;
   ASSERT_EQ(s.particles.size(), 22u);
-  ASSERT_EQ(s.drum_load.size(), 22u);
+  ASSERT_EQ(s.drum_load.size() * 3, s.drum_history.size());  // one load a drum slot
   EXPECT_EQ(s.progress.finished, 1);
   EXPECT_NEAR(s.time, 1.5, 1e-5);
 
@@ -127,18 +127,22 @@ TEST_F(SettledBed22, WallTangentialForcesArePerpendicularToTheRadius) {
     const ContactHistory h = kept ? kept[0] : ContactHistory{};
     const bool touching = rho + p.radius[i] > d.radius;
     EXPECT_EQ(touching, h.normal_force > 0.0) << "particle " << i << ": history and geometry disagree";
+    const DrumLoad* l = drum_load_of(s, i);  // null away from the drum: no load
     if (!touching) {
-      EXPECT_EQ(s.drum_load[i].fx, 0.0);
-      EXPECT_EQ(s.drum_load[i].fy, 0.0);
+      if (l) {
+        EXPECT_EQ(l->fx, 0.0);
+        EXPECT_EQ(l->fy, 0.0);
+      }
       continue;
     }
+    ASSERT_NE(l, nullptr) << "particle " << i << " touches the drum without a slot";
     ++contacts;
     const Vec3 n{(p.x[i] - d.centre_x) / rho, (p.y[i] - d.centre_y) / rho, 0.0};
     const Vec3 t{h.tangential[0], h.tangential[1], h.tangential[2]};
     const double tmag = norm(t);
     EXPECT_LE(tmag, mu * h.normal_force * (1.0 + 1e-9)) << "particle " << i << ": beyond the friction cap";
     // The reaction on the drum is normal force along n plus the tangential force.
-    const Vec3 load{s.drum_load[i].fx, s.drum_load[i].fy, s.drum_load[i].fz};
+    const Vec3 load{l->fx, l->fy, l->fz};
     EXPECT_GT(dot(load, n), 0.0) << "particle " << i << " pulls the wall inwards";
     if (tmag == 0.0) continue;
     ++with_tangential;

@@ -174,8 +174,8 @@ TEST(Checkpoint, DrumHistoryAndRunProgressRoundTrip) {
   s.drum_history.assign(6, ContactHistory{});
   s.drum_history[1].tangential[2] = 1.5e-3;
   s.drum_history[3].path = 2;
-  s.drum_load.assign(n, DrumLoad{});
-  s.drum_load[4].axial_torque = -2.5e-4;
+  s.drum_load.assign(2, DrumLoad{});  // one a slot
+  s.drum_load[1].axial_torque = -2.5e-4;
   s.drum_angle = 12.345;
   s.progress.stage = 2;
   s.progress.stage_step = 777;

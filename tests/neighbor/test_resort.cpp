@@ -107,8 +107,10 @@ void expect_same_state_by_id(const State& a, const State& b) {
     if (h) {
       EXPECT_TRUE(same_bytes(h, g, 3 * sizeof(ContactHistory)));
     }
-    if (!a.drum_load.empty()) {
-      EXPECT_TRUE(same_bytes(a.drum_load[i], b.drum_load[at[p.id[i]]]));
+    const DrumLoad *l = drum_load_of(a, i), *k = drum_load_of(b, at[p.id[i]]);
+    ASSERT_EQ(l == nullptr, k == nullptr);
+    if (l) {
+      EXPECT_TRUE(same_bytes(*l, *k));
     }
   }
   const Wetting &w = a.wetting, &x = b.wetting;
