@@ -33,8 +33,8 @@ static_assert(sizeof(Particles) == 22 * vec, "new Particles field: add it to vis
 // any read; zero on restore), State::wall_active and State::drum_active
 // (from the histories), State::drum_slot_next (scratch of
 // sim/drum_slots.cpp), PairList::thread_partners, carry_start,
-// carry, moved_to, thread_open (build scratch) and pending (step scratch).
-static_assert(sizeof(PairList) == 21 * vec + 8, "new PairList field: add it to visit_checkpoint_fields");
+// carry, moved_to, cursor, thread_open (build scratch) and pending (step scratch).
+static_assert(sizeof(PairList) == 20 * vec + 8, "new PairList field: add it to visit_checkpoint_fields");
 static_assert(sizeof(State) == sizeof(Particles) + sizeof(PairList) + sizeof(Wetting) + 8 * vec + 8 + sizeof(RunProgress) + sizeof(RunTag) + 16 + 8 +
                                    sizeof(PhaseTimes),
               "new State field: add it to visit_checkpoint_fields");

@@ -119,12 +119,10 @@ void permute_pair_list(PairList& L, const std::vector<int32_t>& order, const std
   // 2. Their new slots: by owner (a counting sort), then by partner within
   //    an owner (a handful each: insertion sort). Pairs are unique, so the
   //    order does not depend on the order they were found in.
-  std::vector<int64_t>& start = L.next_start;
-  start.assign(static_cast<size_t>(n) + 1, 0);
+  std::vector<int64_t> start(static_cast<size_t>(n) + 1, 0);
   for (int64_t c = 0; c < m; ++c) ++start[owner[c] + 1];
   std::partial_sum(start.begin(), start.end(), start.begin());
-  std::vector<int64_t>& cursor = L.carry_start;  // rebuild scratch
-  cursor.assign(start.begin(), start.end() - 1);
+  std::vector<int64_t> cursor(start.begin(), start.end() - 1);
   std::vector<int32_t> by_slot(static_cast<size_t>(m));  // the contact in each new slot
   for (int64_t c = 0; c < m; ++c) by_slot[cursor[owner[c]]++] = static_cast<int32_t>(c);
   for (int64_t a = 0; a < n; ++a)

@@ -127,7 +127,7 @@ void bin_particles(const CellGrid& g, const Particles& p, PairList& L) {
   }
   std::partial_sum(L.cell_start.begin(), L.cell_start.end(), L.cell_start.begin());
   L.cell_particles.resize(n);
-  std::vector<int64_t>& fill = L.next_start;  // reuse as a cursor
+  std::vector<uint32_t>& fill = L.cursor;
   fill.assign(L.cell_start.begin(), L.cell_start.end() - 1);
   for (size_t i = 0; i < n; ++i) L.cell_particles[fill[L.particle_cell[i]]++] = static_cast<int32_t>(i);
 }
@@ -147,7 +147,7 @@ void build_reverse_index(PairList& L, size_t n) {
   for (int32_t j : L.partner) ++L.reverse_start[j + 1];
   std::partial_sum(L.reverse_start.begin(), L.reverse_start.end(), L.reverse_start.begin());
   resize_with_margin(L.reverse_slot, L.partner.size());
-  std::vector<int64_t>& cursor = L.next_start;
+  std::vector<uint32_t>& cursor = L.cursor;
   cursor.assign(L.reverse_start.begin(), L.reverse_start.end() - 1);
   for (int64_t s = 0; s < static_cast<int64_t>(L.partner.size()); ++s)
     L.reverse_slot[cursor[L.partner[s]]++] = static_cast<int32_t>(s);
@@ -163,7 +163,7 @@ void carry_open_contacts(PairList& L, int64_t n) {
   for (int64_t i = 0; i < n; ++i) {
     int64_t open = 0;
     for (int64_t s = L.start[i]; s < L.start[i + 1]; ++s) open += L.contact[s] != 0;
-    L.carry_start[i + 1] = open;
+    L.carry_start[i + 1] = static_cast<uint32_t>(open);
   }
   std::partial_sum(L.carry_start.begin(), L.carry_start.end(), L.carry_start.begin());
   resize_with_margin(L.carry, static_cast<size_t>(L.carry_start[n]));
@@ -262,7 +262,9 @@ void build_pair_list(const Model& model, Particles& p, PairList& L) {
   if (have_old) carry_open_contacts(L, n);
   L.moved_to.assign(have_old ? L.history.size() : 0, 0u);
 
-  std::vector<int64_t>& next_start = L.next_start;
+  // The new list is written over the old one: its open contacts are in
+  // L.carry now, and nothing else of it is read again.
+  std::vector<int64_t>& next_start = L.start;
   next_start.assign(n + 1, 0);
   if (L.thread_partners.size() < 2 * static_cast<size_t>(omp_get_max_threads()))
     L.thread_partners.resize(2 * static_cast<size_t>(omp_get_max_threads()));
@@ -316,10 +318,10 @@ void build_pair_list(const Model& model, Particles& p, PairList& L) {
 #pragma omp single
     {
       std::partial_sum(next_start.begin(), next_start.end(), next_start.begin());
-      resize_with_margin(L.next_partner, next_start[n]);
-      resize_with_margin(L.contact, next_start[n]);  // rewritten in place: the old entries are in L.carry
+      resize_with_margin(L.partner, next_start[n]);  // rewritten in place, as the contacts
+      resize_with_margin(L.contact, next_start[n]);
     }
-    std::copy(found.begin(), found.end(), L.next_partner.begin() + next_start[lo]);
+    std::copy(found.begin(), found.end(), L.partner.begin() + next_start[lo]);
     // Carry the contacts: merge each i's old open contacts (sorted by j)
     // into its new sorted partner list, first naming the old entries.
     int64_t carried = 0;
@@ -327,7 +329,7 @@ void build_pair_list(const Model& model, Particles& p, PairList& L) {
       int64_t o = have_old ? L.carry_start[i] : 0;
       const int64_t o_end = have_old ? L.carry_start[i + 1] : 0;
       for (int64_t s = next_start[i]; s < next_start[i + 1]; ++s) {
-        const int32_t j = L.next_partner[s];
+        const int32_t j = L.partner[s];
         while (o < o_end && L.carry[o].partner < j) ++o;
         const bool kept = o < o_end && L.carry[o].partner == j;
         L.contact[s] = kept ? L.carry[o].contact : 0u;
@@ -357,8 +359,6 @@ void build_pair_list(const Model& model, Particles& p, PairList& L) {
   }
   resize_with_margin(L.output, L.history.size());
   std::fill(L.output.begin(), L.output.end(), PairOutput{});
-  std::swap(L.start, L.next_start);
-  std::swap(L.partner, L.next_partner);
   build_reverse_index(L, static_cast<size_t>(n));
 
   L.x0 = p.x;

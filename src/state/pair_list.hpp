@@ -24,8 +24,8 @@ struct PairOutput {
 };
 
 // Layout, per slot: partner 4 B and contact 4 B (read for every slot every
-// step), reverse_slot 4 B (read by the gather) and the rebuild's
-// next_partner 4 B. Per open contact: its history (120 B) and output (72 B)
+// step) and reverse_slot 4 B (read by the gather); a rebuild writes the new
+// list over the old one. Per open contact: its history (120 B) and output (72 B)
 // in the store, and at a rebuild 8 B of carried index plus 4 B of the
 // store's move. A pair that is listed but not touching costs the step its
 // partner index, its contact index and the partner's position and radius.
@@ -51,8 +51,6 @@ struct PairList {
   int64_t builds = 0;
 
   // Scratch kept between rebuilds so a rebuild does not allocate once warm.
-  std::vector<int64_t> next_start;
-  std::vector<int32_t> next_partner;
   // The old list's open contacts during a rebuild, by particle (carry_start,
   // size N+1): partner and store entry (neighbor/verlet.cpp); and the new
   // entry of each old store entry (0: not carried).
@@ -60,7 +58,8 @@ struct PairList {
     int32_t partner;
     uint32_t contact;
   };
-  std::vector<int64_t> carry_start;
+  std::vector<uint32_t> carry_start;  // 32-bit, as the slots
+  std::vector<uint32_t> cursor;       // the counting sorts' cursor: per cell (binning), per particle (reverse index)
   std::vector<Carried> carry;
   std::vector<uint32_t> moved_to;
   std::vector<int64_t> thread_open;  // open contacts each thread carried (their first new entry)
@@ -116,9 +115,8 @@ void PairList::each_array(F&& f) const {
   f("pairs.reverse_start", b(reverse_start));
   f("pairs.reverse_slot", b(reverse_slot));
   f("pairs.x0 y0 z0", b(x0) + b(y0) + b(z0));
-  f("pairs.next_start", b(next_start));
-  f("pairs.next_partner", b(next_partner));
   f("pairs.carry_start", b(carry_start));
+  f("pairs.cursor", b(cursor));
   f("pairs.carry", b(carry));
   f("pairs.moved_to", b(moved_to));
   f("pairs.thread_open", b(thread_open));
