@@ -21,11 +21,12 @@ namespace drumdem {
 void build_pair_list(const Model& model, Particles& particles, PairList& pairs);
 
 // The cell order of the particles: new particle k is old particle order[k].
-// Lexicographic in the coordinates of the cells of the list's grid (2 R_max
-// + skin), the axis of most cells outermost, so the particles a cell's
-// neighbours hold lie within a short index window (better cache use in the
-// pair loop); ties by id, so the order depends on the positions and ids
-// alone. Periodic coordinates are folded into the box for the key (the
+// Along a Morton (Z-order) curve through the cells of the list's grid
+// (2 R_max + skin; the bits of the axis of most cells first), so that
+// consecutive particles fill compact regions: a cell's neighbours mostly lie
+// within a short index window (cache use in the pair loop), and a run of
+// consecutive particles has few partners outside it. Ties by id, so the
+// order depends on the positions and ids alone. Periodic coordinates are folded into the box for the key (the
 // positions are not changed).
 std::vector<int32_t> cell_order(const Model& model, const Particles& particles);
 

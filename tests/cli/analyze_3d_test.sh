@@ -36,7 +36,7 @@ def check(what, value, lo, hi):
 
 assert s["model"]["dimension"] == 3 and s["model"]["particles"] == 420, s["model"]
 check("tilt (deg)", s["model"]["tilt_deg"], 5 - 1e-9, 5 + 1e-9)
-assert s["window"]["frames"] == 101, s["window"]
+assert s["window"]["frames"] == 151, s["window"]
 # Froude number 0.033, wall friction 0.75: the bed turns with the wall and
 # flows down its surface; nothing slips, flies or rides round.
 assert s["regime"] in ("rolling", "cascading"), (s["regime"], s["regime_rule"])
@@ -63,9 +63,11 @@ t = s["tracers"]
 assert 0 < t["bed_axial_velocity_m_s"] < t["cascade_axial_velocity_m_s"], t
 check("cascade / Saeman axial velocity", t["cascade_axial_velocity_m_s"] / t["saeman_axial_velocity_m_s"], 1 / 3, 3)
 check("circulation period (s)", s["circulation_period_s"], 0.1, s["window"]["to_s"] - s["window"]["from_s"])
-# Positions stay in the periodic box; the tracers' z is unrolled across it.
+# Positions stay in the periodic box, but for the drift the list allows
+# before its next build (half the skin, 0.2 r_min, at either end); the
+# tracers' z is unrolled across it.
 z = np.concatenate([fr.position[:, 2] for fr in run.frames[-5:]])
-check("z range (m)", float(z.max() - z.min()), 0, 0.008)
+check("z range (m)", float(z.max() - z.min()), 0, 0.008 + 0.2 * 0.001)
 tr = run.analysis.table("tracers")
 travel = max(np.ptp(tr["z_unrolled_m"][tr["id"] == i]) for i in np.unique(tr["id"]))
 check("longest tracer travel along z (m)", float(travel), 0.008, 0.1)
