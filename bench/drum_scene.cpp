@@ -237,6 +237,9 @@ BedBenchResult time_turning_drum(SettledDrum& d, const DrumBenchOptions& o) {
     });
     fmt::print(stderr, "memory: {} open pair contacts ({} store entries, capacity {}), {} drum slots\n",
                s.pairs.open_contacts(), s.pairs.history.size(), s.pairs.history.capacity(), s.drum_load.size());
+    if (!s.pairs.reverse_start.empty())
+      fmt::print(stderr, "pairs: {} slots, {} between force blocks of {} particles\n", s.pairs.slots(),
+                 s.pairs.reverse_start.back(), s.pairs.force_block);
   }
   r.peak_rss_per_particle = peak_rss_bytes() / double(n);
   // Touching by geometry (as the bed benchmark counts), drum contacts by flag.

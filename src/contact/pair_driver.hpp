@@ -1,10 +1,21 @@
-// The pair driver: every listed pair of a block of particles through its
+// The pair driver: every listed pair of a thread's particles through its
 // contact laws (thesis A.3), the Mindlin-Deresiewicz contacts batched into
 // vector lanes (MdBatch, contact/pair_force.hpp) and the others evaluated at
-// once; each open contact's history and force in its entry of the pair
-// list's store of open contacts (state/pair_list.hpp). The step (sim/step.cpp) calls it block by block on each thread's
-// range; the driver owns the distance test, the contact frame, the batching
-// and the dispatch on each pair's law ids (contact/law_registry.hpp).
+// once; each open contact's history in its entry of the pair list's store of
+// open contacts (state/pair_list.hpp). Each force is added to the particles'
+// sums as soon as it is known: to both when they share a force block, else
+// to the owner, the partner's share left in the entry's output for the
+// gather. The step (sim/step.cpp) calls it on each thread's range of whole
+// blocks; the driver owns the distance test, the contact frame, the
+// batching, the dispatch on each pair's law ids (contact/law_registry.hpp)
+// and the order of the sums.
+//
+// The order of the sums: every particle's force and torque start from zero
+// with its block, then take its block's contacts in slot order (those open
+// when the step began, then those opening), then (the gather) the contacts
+// with earlier blocks in slot order. The lanes keep it: a batch is summed
+// lane by lane, and a contact outside the lanes first sums the batch before
+// it. sim/contact_forces.cpp reports the same sums.
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -19,14 +30,36 @@
 
 namespace drumdem {
 
+// What a contact adds to its owner i's sums (radius r_i): the force on i and
+// the torque r_i (-n x T) plus the rolling torque; and to its partner j's:
+// minus the force, r_j (-n x T) minus the rolling torque. One definition for
+// the step and the reported forces, so both round alike.
+template <bool Rolling>
+[[gnu::always_inline]] inline void add_to_owner(Vec3& force, Vec3& torque, double radius, const PairOutput& o) {
+  force += o.force;
+  if constexpr (Rolling)
+    torque += radius * o.moment + o.rolling;
+  else
+    torque += radius * o.moment;
+}
+template <bool Rolling>
+[[gnu::always_inline]] inline void add_to_partner(Vec3& force, Vec3& torque, double radius, const PairOutput& o) {
+  force -= o.force;
+  if constexpr (Rolling)
+    torque += radius * o.moment - o.rolling;
+  else
+    torque += radius * o.moment;
+}
+
 // A pair contact that closes: its slot names the empty contact again (the
 // store entry stays unnamed until the next rebuild).
 inline void close_pair_contact(PairList& L, int64_t sl) { L.contact[sl] = 0; }
 
-// A pair contact whose laws do not run in lanes, through contact_force: out
-// of line, so that the lanes' path stays small.
-[[gnu::noinline]] void other_pair_contact(const PairParams& pp, const ContactGeometry& geo, double dt, PairList& L,
-                                          int64_t sl);
+// A pair contact whose laws do not run in lanes, through contact_force, its
+// force into `out`; false once it has closed (its history reset). Out of
+// line, so that the lanes' path stays small.
+[[gnu::noinline]] bool other_pair_contact(const PairParams& pp, const ContactGeometry& geo, double dt,
+                                          ContactHistory& h, PairOutput& out);
 
 // Particle i's values that the pair loop reads for each of its slots.
 struct PairOwner {
@@ -60,8 +93,54 @@ struct PairLoop {
   PairList& L;
   bool layer;     // the drum has a wall layer (boundary/wall_layer.hpp)
   int64_t& deep;  // smallest i of a contact overlapping beyond the smaller radius
+  int64_t block_end = 0;  // first particle after the current owner's force block
   MdBatch batch;
+  // Per lane of the batch: the pair, and whether the partner shares the
+  // owner's block (its force then goes to `local`, not the store).
+  struct Ends {
+    int32_t i, j;
+    bool local;
+  };
+  Ends ends[kLanes];
+  PairOutput local[kLanes];
 };
+
+// The contact of pair (i, j) with force o, into the particles' sums: the
+// owner's, and the partner's when it shares the block (add_to_owner,
+// add_to_partner).
+template <bool Rolling>
+[[gnu::always_inline]] inline void sum_pair_contact(Particles& p, int32_t i, int32_t j, bool local,
+                                                    const PairOutput& o) {
+  Vec3 f = p.force(i), t = p.torque(i);
+  add_to_owner<Rolling>(f, t, p.radius[i], o);
+  p.set_force_torque(i, f, t);
+  if (!local) return;
+  f = p.force(j);
+  t = p.torque(j);
+  add_to_partner<Rolling>(f, t, p.radius[j], o);
+  p.set_force_torque(j, f, t);
+}
+
+// The batch's first `count` lanes into the sums, lane by lane (slot order).
+template <bool Rolling>
+[[gnu::always_inline]] inline void sum_batch(PairLoop& loop, int count) {
+  for (int k = 0; k < count; ++k)
+    sum_pair_contact<Rolling>(loop.p, loop.ends[k].i, loop.ends[k].j, loop.ends[k].local, *loop.batch.output[k]);
+}
+
+// The contacts left in the batch, one lane at a time (the same bits), then
+// their sums.
+template <bool Rolling>
+void finish_batch(PairLoop& loop) {
+  for (int k = 0; k < loop.batch.count; ++k) {
+    md_contact_lane(loop.batch, k, loop.dt);
+    if constexpr (Rolling) rolling_contact_lane(loop.batch, k, loop.dt);
+  }
+  sum_batch<Rolling>(loop, loop.batch.count);
+  loop.batch.count = 0;
+  loop.batch.rolling_lanes = 0;  // as rolling_contact_batch leaves a batch
+  loop.batch.roll[MdBatch::rolling_law] = Lanes{};
+}
 
 // Slot sl = (i, j) of owner o. A slot whose contact is open (touching, or
 // held beyond touching by an adhesive law) gets its force in its store
@@ -124,8 +203,9 @@ template <bool Rolling>
   }
   ContactHistory& h = L.history[c];
   MdBatch& batch = loop.batch;
+  const bool local = j < loop.block_end;  // j's sums are this block's: added at once
   // Laws evaluated in lanes are queued after their normal step; the
-  // others take the generic path, out of line.
+  // others take the generic path, out of line, after the batch before them.
   with_law<TangentialLaws>(
       pp.laws.tangential, [&]<class TL>() __attribute__((always_inline)) {
         if constexpr (TL::lanes) {
@@ -136,68 +216,61 @@ template <bool Rolling>
                   return;
                 }
                 const NormalStep ns = NL::step(pp, geo, h);
-                batch.add(pp, h, L.output[c], nrm, geo.relative_velocity, geo.effective_mass, ns);
+                const int k = batch.count;
+                loop.ends[k] = {static_cast<int32_t>(o.i), j, local};
+                PairOutput& out = local ? loop.local[k] : L.output[c];
+                if constexpr (Rolling) out.rolling = Vec3{};  // a lane without rolling adds zero
+                batch.add(pp, h, out, nrm, geo.relative_velocity, geo.effective_mass, ns);
                 if (Rolling && pp.laws.rolling != 0) batch.add_rolling(pp, geo, h);  // in the same lanes
                 if (batch.count == kLanes) {
                   md_contact_batch(batch, loop.dt);
                   if constexpr (Rolling) rolling_contact_batch(batch, loop.dt);
+                  sum_batch<Rolling>(loop, kLanes);
                   batch.count = 0;
                 }
               });
         } else {
-          other_pair_contact(pp, geo, loop.dt, L, sl);
+          if (batch.count > 0) finish_batch<Rolling>(loop);  // the sums stay in slot order
+          PairOutput out;
+          if (!other_pair_contact(pp, geo, loop.dt, h, out)) {
+            close_pair_contact(L, sl);
+            return;
+          }
+          if (!local) L.output[c] = out;
+          sum_pair_contact<Rolling>(p, static_cast<int32_t>(o.i), j, local, out);
         }
       });
 }
 
-// The contacts left in the batch, one lane at a time (the same bits).
-template <bool Rolling>
-void finish_batch(PairLoop& loop) {
-  for (int k = 0; k < loop.batch.count; ++k) {
-    md_contact_lane(loop.batch, k, loop.dt);
-    if constexpr (Rolling) rolling_contact_lane(loop.batch, k, loop.dt);
-  }
-  loop.batch.count = 0;
-  loop.batch.rolling_lanes = 0;  // as rolling_contact_batch leaves a batch
-  loop.batch.roll[MdBatch::rolling_law] = Lanes{};
-}
-
-// Particle i's sum over its own slots, in slot order, to its force and
-// torque accumulators (the gather adds the slots where it is the partner).
-inline void own_slot_sum(Particles& p, const PairList& L, int64_t i) {
-  Vec3 f, t;
-  for (int64_t sl = L.start[i]; sl < L.start[i + 1]; ++sl) {
-    const PairOutput& o = L.output_of(sl);  // zero for a pair apart
-    f += o.force;
-    t += o.moment;
-  }
-  p.set_force_torque(i, f, t);
-}
-
-// The pair contacts of particles [lo, hi): every slot (i, j) of their half
-// lists, in slot order (contacts that open join `pending`), then each
-// particle's sum over its own slots.
+// The pair contacts of particles [lo, hi), whole force blocks: each block's
+// sums from zero, then every slot (i, j) of their half lists in slot order
+// (contacts that open join `pending`).
 template <bool Rolling>
 void pair_contacts(PairLoop& loop, int64_t lo, int64_t hi, std::vector<PairList::Pending>& pending) {
   const PairList& L = loop.L;
+  const auto n = static_cast<int64_t>(loop.p.size());
   for (int64_t i = lo; i < hi; ++i) {
+    if (i >= loop.block_end || i == lo) {  // a new block
+      loop.block_end = L.block_end(i, n);
+      for (int64_t k = i; k < loop.block_end; ++k) loop.p.set_force_torque(k, Vec3{}, Vec3{});
+    }
     const PairOwner o = pair_owner(loop.p, i, loop.layer);
     for (int64_t sl = L.start[i]; sl < L.start[i + 1]; ++sl) pair_slot<Rolling>(loop, o, sl, &pending);
   }
   finish_batch<Rolling>(loop);
-  for (int64_t i = lo; i < hi; ++i) own_slot_sum(loop.p, L, i);
 }
 
 // The contacts that opened this step, now in the store (PairList::
-// open_pending), evaluated as every open one; then their owners' sums
-// again, with them.
+// open_pending), evaluated as every open one, into the sums after the
+// block's others.
 template <bool Rolling>
 void opened_pair_contacts(PairLoop& loop, const std::vector<PairList::Pending>& opened) {
-  for (const PairList::Pending& e : opened)
+  const auto n = static_cast<int64_t>(loop.p.size());
+  for (const PairList::Pending& e : opened) {
+    loop.block_end = loop.L.block_end(e.particle, n);
     pair_slot<Rolling>(loop, pair_owner(loop.p, e.particle, loop.layer), e.slot, nullptr);
+  }
   finish_batch<Rolling>(loop);
-  for (size_t k = 0; k < opened.size(); ++k)
-    if (k == 0 || opened[k].particle != opened[k - 1].particle) own_slot_sum(loop.p, loop.L, opened[k].particle);
 }
 
 }  // namespace drumdem

@@ -143,15 +143,28 @@ void resize_with_margin(std::vector<T>& v, size_t n) {
   v.resize(n);
 }
 
+// The slots between force blocks, by partner (state/pair_list.hpp), in slot
+// order: a counting sort. Partners are sorted within each owner's slots, so
+// those beyond the owner's block are the last ones.
 void build_reverse_index(PairList& L, size_t n) {
+  if (L.force_block <= 0) L.force_block = force_block_size(static_cast<int64_t>(n));
+  const auto ni = static_cast<int64_t>(n);
+  const auto first_between = [&](int64_t i) {  // i's first slot beyond its block
+    const int64_t end = L.block_end(i, ni);
+    int64_t s = L.start[i + 1];
+    while (s > L.start[i] && L.partner[s - 1] >= end) --s;
+    return s;
+  };
   L.reverse_start.assign(n + 1, 0);
-  for (int32_t j : L.partner) ++L.reverse_start[j + 1];
+  for (int64_t i = 0; i < ni; ++i)
+    for (int64_t s = first_between(i); s < L.start[i + 1]; ++s) ++L.reverse_start[L.partner[s] + 1];
   std::partial_sum(L.reverse_start.begin(), L.reverse_start.end(), L.reverse_start.begin());
-  resize_with_margin(L.reverse_slot, L.partner.size());
+  resize_with_margin(L.reverse_slot, static_cast<size_t>(L.reverse_start[n]));
   std::vector<uint32_t>& cursor = L.cursor;
   cursor.assign(L.reverse_start.begin(), L.reverse_start.end() - 1);
-  for (int64_t s = 0; s < static_cast<int64_t>(L.partner.size()); ++s)
-    L.reverse_slot[cursor[L.partner[s]]++] = static_cast<int32_t>(s);
+  for (int64_t i = 0; i < ni; ++i)
+    for (int64_t s = first_between(i); s < L.start[i + 1]; ++s)
+      L.reverse_slot[cursor[L.partner[s]]++] = static_cast<int32_t>(s);
 }
 
 // The open contacts of the old list, by particle i in

@@ -24,9 +24,11 @@ void build_pair_list(const Model& model, Particles& particles, PairList& pairs);
 // Along a Morton (Z-order) curve through the cells of the list's grid
 // (2 R_max + skin; the bits of the axis of most cells first), so that
 // consecutive particles fill compact regions: a cell's neighbours mostly lie
-// within a short index window (cache use in the pair loop), and a run of
-// consecutive particles has few partners outside it. Ties by id, so the
-// order depends on the positions and ids alone. Periodic coordinates are folded into the box for the key (the
+// within a short index window (cache use in the pair loop), and a force
+// block (state/pair_list.hpp) has few pairs with other blocks (13.6 % of
+// the slots on the turning cascading-3d slice with blocks of 1,024, against
+// 30 % in row order). Ties by id, so the order depends on the positions and
+// ids alone. Periodic coordinates are folded into the box for the key (the
 // positions are not changed).
 std::vector<int32_t> cell_order(const Model& model, const Particles& particles);
 

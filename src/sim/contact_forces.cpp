@@ -5,10 +5,11 @@
 
 #include "boundary/drum.hpp"
 #include "boundary/drum_shape.hpp"
-#include "contact/pair_force.hpp"
+#include "contact/pair_driver.hpp"
 #include "core/periodic.hpp"
 #include "neighbor/verlet.hpp"
 #include "sim/drum_slots.hpp"
+#include "sim/step.hpp"
 
 namespace drumdem {
 namespace {
@@ -53,15 +54,23 @@ struct ContactEvaluator::Impl {
         dt(m.time_step) {
     const size_t n = s.particles.size();
     const PairList& L = s.pairs;
+    const int64_t block = force_block_for(m, s);  // as the next step's (sim/step.cpp)
     const bool usable = !s.pair_list_stale && L.start.size() == n + 1 && L.reverse_start.size() == n + 1 &&
-                        L.reverse_slot.size() == L.partner.size() && L.contact.size() == L.partner.size() &&
-                        !L.history.empty();
-    if (usable) {
+                        L.contact.size() == L.partner.size() && !L.history.empty();
+    if (usable && L.force_block == block) {
       p = &s.particles;
       list = &L;
       own_list = true;
+    } else if (usable) {  // the next step first indexes the list for its blocks
+      fresh = L;
+      fresh.force_block = block;
+      refresh_pair_index(fresh, n);
+      p = &s.particles;
+      list = &fresh;
+      own_list = true;
     } else {
       wrapped = s.particles;
+      fresh.force_block = block;
       build_pair_list(model, wrapped, fresh);
       p = &wrapped;
       list = &fresh;
@@ -70,17 +79,32 @@ struct ContactEvaluator::Impl {
     rolling = has_rolling(m);
   }
 
-  // Rolling torques of particle i's slots as the step sums them: + its own, - the partner's.
-  template <class Slot>
-  Vec3 rolling_sum(int32_t i, Slot slot) const {
-    const PairList& L = *list;
-    Vec3 mr;
-    for (int64_t sl = L.start[i]; sl < L.start[i + 1]; ++sl) mr += slot(sl).rolling;
-    for (int64_t q = L.reverse_start[i]; q < L.reverse_start[i + 1]; ++q) {
-      const PairResult& s = slot(L.reverse_slot[q]);
-      if (s.touching) mr -= s.rolling;
-    }
-    return mr;
+  // The contact of a slot into particle sums, as the step adds it
+  // (contact/pair_driver.hpp): to the owner, or to the partner.
+  void add_owner(Vec3& f, Vec3& t, int32_t i, const PairResult& r) const {
+    const PairOutput o{r.force, r.moment, r.rolling};
+    if (rolling)
+      add_to_owner<true>(f, t, p->radius[i], o);
+    else
+      add_to_owner<false>(f, t, p->radius[i], o);
+  }
+  void add_partner(Vec3& f, Vec3& t, int32_t j, const PairResult& r) const {
+    const PairOutput o{r.force, r.moment, r.rolling};
+    if (rolling)
+      add_to_partner<true>(f, t, p->radius[j], o);
+    else
+      add_to_partner<false>(f, t, p->radius[j], o);
+  }
+
+  // Whether the next step finds the contact of slot sl (pair i, j) open when
+  // it begins (else it opens during the step, and is summed after the
+  // block's others).
+  bool open_at_start(int64_t sl, int32_t i, int32_t j) const {
+    if (own_list) return list->open(sl);
+    const PairList& L = state.pairs;
+    if (L.start.size() != p->size() + 1 || L.contact.size() != L.partner.size()) return false;
+    const int64_t k = L.find(i, j);
+    return k >= 0 && L.open(k);
   }
 
   // History of the pair (i, j) in list slot sl, as the next step reads it.
@@ -290,28 +314,32 @@ ContactForces ContactEvaluator::all() const {
   out.force.assign(n, Vec3{});
   out.torque.assign(n, Vec3{});
   std::vector<PairResult> slot(L.partner.size());
+  std::vector<uint8_t> started(L.partner.size());
   for (size_t i = 0; i < n; ++i)
     for (int64_t sl = L.start[i]; sl < L.start[i + 1]; ++sl) {
       slot[sl] = e.pair(static_cast<int32_t>(i), L.partner[sl], sl);
+      started[sl] = e.open_at_start(sl, static_cast<int32_t>(i), L.partner[sl]);
       if (slot[sl].touching) out.pairs.push_back(slot[sl].contact);
     }
-  // The step's sums: own slots in slot order, then the slots where i is the
-  // partner in reverse-index order, then walls and drum.
-  for (size_t i = 0; i < n; ++i) {
-    Vec3 f, m;
-    for (int64_t sl = L.start[i]; sl < L.start[i + 1]; ++sl) {
-      f += slot[sl].force;
-      m += slot[sl].moment;
+  // The step's sums (contact/pair_driver.hpp): each block's contacts in slot
+  // order, those open at the start first, then those opening; then the
+  // contacts with earlier blocks in reverse-index order; then walls and drum.
+  for (const bool first : {true, false})
+    for (size_t i = 0; i < n; ++i) {
+      const int64_t end = L.block_end(static_cast<int64_t>(i), static_cast<int64_t>(n));
+      for (int64_t sl = L.start[i]; sl < L.start[i + 1]; ++sl) {
+        if (!slot[sl].touching || (started[sl] != 0) != first) continue;
+        const int32_t j = L.partner[sl];
+        e.add_owner(out.force[i], out.torque[i], static_cast<int32_t>(i), slot[sl]);
+        if (j < end) e.add_partner(out.force[j], out.torque[j], j, slot[sl]);
+      }
     }
+  for (size_t i = 0; i < n; ++i) {
+    Vec3 f = out.force[i], m = out.torque[i];
     for (int64_t r = L.reverse_start[i]; r < L.reverse_start[i + 1]; ++r) {
       const PairResult& s = slot[L.reverse_slot[r]];
-      if (!s.touching) continue;
-      f -= s.force;
-      m += s.moment;
+      if (s.touching) e.add_partner(f, m, static_cast<int32_t>(i), s);
     }
-    m = q.radius[i] * m;
-    if (e.rolling)
-      m += e.rolling_sum(static_cast<int32_t>(i), [&](int64_t sl) -> const PairResult& { return slot[sl]; });
     e.surfaces(static_cast<int32_t>(i), f, m, &out.walls, &out.drum_force, &out.drum_axial_torque);
     out.force[i] = f;
     out.torque[i] = m;
@@ -364,27 +392,32 @@ void ContactEvaluator::particle(int32_t i, Vec3& force, Vec3& torque) const {
   const Impl& e = *impl_;
   const PairList& L = *e.list;
   Vec3 f, m;
-  for (int64_t sl = L.start[i]; sl < L.start[i + 1]; ++sl) {
-    const PairResult r = e.pair(i, L.partner[sl], sl);
-    f += r.force;
-    m += r.moment;
-  }
+  // Its block's contacts, as the step sums them (ContactEvaluator::all):
+  // in slot order, those open at the start first, then those opening.
+  const int64_t block = std::max<int64_t>(1, L.force_block), first_of_block = i - i % block;
+  for (const bool first : {true, false})
+    for (int64_t o = first_of_block; o <= i; ++o)
+      for (int64_t sl = L.start[o]; sl < L.start[o + 1]; ++sl) {
+        const int32_t j = L.partner[sl];
+        if (o != i && j != i) continue;
+        if (e.open_at_start(sl, static_cast<int32_t>(o), j) != first) continue;
+        if (o == i) {
+          const PairResult r = e.pair(i, j, sl);
+          if (r.touching) e.add_owner(f, m, i, r);
+        } else {
+          const PairResult r = e.pair(static_cast<int32_t>(o), i, sl);
+          if (r.touching) e.add_partner(f, m, i, r);
+        }
+      }
+  // Then the contacts with earlier blocks, in reverse-index order.
   for (int64_t q = L.reverse_start[i]; q < L.reverse_start[i + 1]; ++q) {
     const int64_t sl = L.reverse_slot[q];
     // The slot's owner: the particle whose range holds sl.
     const auto it = std::upper_bound(L.start.begin(), L.start.end(), sl);
     const int32_t owner = static_cast<int32_t>(it - L.start.begin() - 1);
     const PairResult r = e.pair(owner, i, sl);
-    if (!r.touching) continue;
-    f -= r.force;
-    m += r.moment;
+    if (r.touching) e.add_partner(f, m, i, r);
   }
-  m = e.p->radius[i] * m;
-  if (e.rolling)
-    m += e.rolling_sum(i, [&](int64_t sl) {
-      const auto it = std::upper_bound(L.start.begin(), L.start.end(), sl);
-      return e.pair(static_cast<int32_t>(it - L.start.begin() - 1), L.partner[sl], sl);
-    });
   e.surfaces(i, f, m, nullptr, nullptr, nullptr);
   force = f;
   torque = m;

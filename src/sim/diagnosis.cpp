@@ -31,9 +31,14 @@ Deepest deepest_contact(const Model& m, const State& s, int64_t i) {
   };
   if (L.start.size() == p.size() + 1) {
     for (int64_t sl = L.start[i]; sl < L.start[i + 1]; ++sl) consider(L.partner[sl]);
-    if (L.reverse_start.size() == p.size() + 1)  // pairs where i is the partner: the slot's owner
+    // Pairs where i is the partner: owners in earlier force blocks through
+    // the reverse index, those in i's own block by their slots.
+    if (L.reverse_start.size() == p.size() + 1)
       for (int64_t q = L.reverse_start[i]; q < L.reverse_start[i + 1]; ++q)
         consider(std::upper_bound(L.start.begin(), L.start.end(), L.reverse_slot[q]) - L.start.begin() - 1);
+    const int64_t block = std::max<int64_t>(1, L.force_block);
+    for (int64_t o = i - i % block; o < i; ++o)
+      if (L.find(static_cast<int32_t>(o), static_cast<int32_t>(i)) >= 0) consider(o);
   }
   for (size_t w = 0; w < m.walls.size(); ++w) {
     const PlaneWall& pw = m.walls[w];

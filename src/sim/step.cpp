@@ -28,21 +28,26 @@ constexpr int64_t kBlock = 256;
 // much for the particle itself (its loads, sums and the per-particle pass).
 constexpr int64_t kParticleWeight = 2;
 
-// Thread t's particles [first, last): contiguous ranges of equal work
-// (slots + kParticleWeight per particle). Both loops of the step use the
-// same ranges, so a thread sums the pair forces it wrote itself (its own
-// cache) except near its range's ends, and a slot's history stays with one
-// core from step to step. The sums do not depend on the split.
+// Thread t's particles [first, last): contiguous ranges of whole force
+// blocks (state/pair_list.hpp) of about equal work (slots + kParticleWeight
+// per particle). Both loops of the step use the same ranges, so a thread
+// owns the sums of its blocks and mostly reads the pair forces it wrote
+// itself, and a slot's history stays with one core from step to step. The
+// sums do not depend on the split.
 struct ParticleRange {
   int64_t first, last;
 };
 ParticleRange thread_range(const PairList& L, int64_t n, int t, int nt) {
-  const auto work = [&](int64_t i) { return L.start[i] + kParticleWeight * i; };
+  const int64_t block = L.force_block, blocks = (n + block - 1) / block;
+  const auto work = [&](int64_t b) {
+    const int64_t i = std::min(n, b * block);
+    return L.start[i] + kParticleWeight * i;
+  };
   const auto boundary = [&](int k) {
     if (k == 0) return int64_t{0};
     if (k == nt) return n;
-    const int64_t target = work(n) * k / nt;
-    int64_t lo = 0, hi = n;  // first i with work(i) >= target
+    const int64_t target = work(blocks) * k / nt;
+    int64_t lo = 0, hi = blocks;  // first block b with work(b) >= target
     while (lo < hi) {
       const int64_t mid = (lo + hi) / 2;
       if (work(mid) < target)
@@ -50,7 +55,7 @@ ParticleRange thread_range(const PairList& L, int64_t n, int t, int nt) {
       else
         hi = mid;
     }
-    return lo;
+    return std::min(n, lo * block);
   };
   return {boundary(t), boundary(t + 1)};
 }
@@ -183,10 +188,14 @@ StepScene step_scene(const Model& model, State& s) {
       drum && drum->wall_layer.size() > 0,
       0.25 * model.skin * model.skin};
   if (k.layer) place_wall_layer(model, s.drum_angle, s.time, p);  // the beads as this stage's drum moves them
+  const int64_t block = force_block_for(model, s);
   if (L.start.size() != p.size() + 1) {
     s.pair_list_stale = true;  // never built for these particles
-  } else if (L.history.empty() || L.output.size() != L.history.size() || L.reverse_start.size() != p.size() + 1) {
-    refresh_pair_index(L, p.size());  // a list restored without its derived arrays
+    L.force_block = block;
+  } else if (L.history.empty() || L.output.size() != L.history.size() || L.reverse_start.size() != p.size() + 1 ||
+             L.force_block != block) {
+    L.force_block = block;
+    refresh_pair_index(L, p.size());  // a list restored without its derived arrays, or other blocks
   }
   if (s.wall_active.size() != s.wall_history.size() || s.drum_active.size() != s.drum_history.size())
     derive_wall_active(s);
@@ -237,16 +246,13 @@ void rebuild_if_stale(const Model& model, State& s) {
 // them all, in slot order, once every thread is done), then each thread
 // evaluates its own. No entry is written by two threads: no atomics.
 void pair_forces(const StepScene& k, ParticleRange range, int64_t& deep) {
-  PairLoop loop{k.model, k.image, k.dt, k.p, k.L, k.layer, deep, {}};
+  PairLoop loop{k.model, k.image, k.dt, k.p, k.L, k.layer, deep, 0, {}, {}, {}};
   std::vector<PairList::Pending>& opened = k.L.pending[omp_get_thread_num()];
   opened.clear();
-  for (int64_t lo = range.first; lo < range.last; lo += kBlock) {
-    const int64_t hi = std::min(range.last, lo + kBlock);
-    if (k.rolling)
-      pair_contacts<true>(loop, lo, hi, opened);
-    else
-      pair_contacts<false>(loop, lo, hi, opened);
-  }
+  if (k.rolling)
+    pair_contacts<true>(loop, range.first, range.last, opened);
+  else
+    pair_contacts<false>(loop, range.first, range.last, opened);
 #pragma omp barrier
 #pragma omp single
   k.L.open_pending(omp_get_num_threads());
@@ -257,34 +263,25 @@ void pair_forces(const StepScene& k, ParticleRange range, int64_t& deep) {
     opened_pair_contacts<false>(loop, opened);
 }
 
-// Gather, particles [lo, hi): the slots where i is the partner (through the
-// reverse index) added in slot order to i's own sum, so the total does not
-// depend on which thread wrote which slot (bit-identical for any thread
-// count); the moments -n x T scaled by r_i, and the rolling torques: + its
-// own slots', - those where it is the partner (contact/rolling_law.hpp).
+// Gather, particles [lo, hi): the contacts where i is the partner and the
+// owner lies in an earlier force block (through the reverse index), added in
+// slot order to the sums of its block's contacts (add_to_partner,
+// contact/pair_driver.hpp), so the total does not depend on which thread
+// wrote which entry (bit-identical for any thread count).
+template <bool Rolling>
 void gather(const StepScene& k, int64_t lo, int64_t hi) {
   Particles& p = k.p;
   const PairList& L = k.L;
   for (int64_t i = lo; i < hi; ++i) {
-    Vec3 f = p.force(i), m = p.torque(i);
-    for (int64_t q = L.reverse_start[i]; q < L.reverse_start[i + 1]; ++q) {
+    const int64_t q0 = L.reverse_start[i], q1 = L.reverse_start[i + 1];
+    if (q0 == q1) continue;
+    Vec3 f = p.force(i), t = p.torque(i);
+    const double r = p.radius[i];
+    for (int64_t q = q0; q < q1; ++q) {
       const uint32_t c = L.contact[L.reverse_slot[q]];
-      if (c == 0) continue;
-      const PairOutput& o = L.output[c];
-      f -= o.force;
-      m += o.moment;
+      if (c != 0) add_to_partner<Rolling>(f, t, r, L.output[c]);
     }
-    m = p.radius[i] * m;
-    if (k.rolling) {
-      Vec3 mr;
-      for (int64_t sl = L.start[i]; sl < L.start[i + 1]; ++sl) mr += L.output_of(sl).rolling;
-      for (int64_t q = L.reverse_start[i]; q < L.reverse_start[i + 1]; ++q) {
-        const uint32_t c = L.contact[L.reverse_slot[q]];
-        if (c != 0) mr -= L.output[c].rolling;
-      }
-      m += mr;
-    }
-    p.set_force_torque(i, f, m);
+    p.set_force_torque(i, f, t);
   }
 }
 
@@ -394,6 +391,15 @@ void check_step(const StepScene& k, const StepCoefficients& c, int64_t bad, int6
 
 }  // namespace
 
+int64_t force_block_for(const Model& model, const State& s) {
+  // Blocks of one particle where every force must stay readable: the wall
+  // layer's loads on the drum and granulation's bonds read each contact's
+  // output and look its pairs up through the reverse index.
+  const bool layer = model.drum && model.drum->wall_layer.size() > 0;
+  if (layer || !model.sprays.empty() || !s.bonds.empty()) return 1;
+  return force_block_size(static_cast<int64_t>(s.particles.size()));
+}
+
 void prepare(const Model& model, State& s) {
   Particles& p = s.particles;
   for (size_t i = 0; i < p.size(); ++i) {
@@ -410,6 +416,7 @@ void prepare(const Model& model, State& s) {
   s.drum_slot.clear();
   s.drum_history.clear();
   s.drum_active.clear();
+  s.pairs.force_block = force_block_for(model, s);
   build_pair_list(model, p, s.pairs);
   assign_drum_slots(model, s);
   s.pair_list_stale = false;
@@ -424,6 +431,7 @@ void adopt(const Model& model, State& s) {
     s.drum_history.clear();
   }
   derive_wall_active(s);
+  s.pairs.force_block = force_block_for(model, s);
   build_pair_list(model, s.particles, s.pairs);  // carries the pair history
   assign_drum_slots(model, s);                   // carries the drum history
   s.pair_list_stale = false;
@@ -465,7 +473,10 @@ void advance(const Model& model, State& s, int64_t steps) {
       for (int64_t lo = range.first; lo < range.last; lo += kBlock) {
         const int64_t hi = std::min(range.last, lo + kBlock);
         const double ta = omp_get_wtime();
-        gather(k, lo, hi);
+        if (k.rolling)
+          gather<true>(k, lo, hi);
+        else
+          gather<false>(k, lo, hi);
         const double tb = omp_get_wtime();
         boundaries(k, c, lo, hi, deep);
         my_gather += tb - ta;

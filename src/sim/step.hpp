@@ -24,6 +24,11 @@ void adopt(const Model& model, State& state);
 // its radius in one step.
 void advance(const Model& model, State& state, int64_t steps);
 
+// Particles per force block of the pair loop (state/pair_list.hpp) for
+// this model and state: force_block_size, or 1 where every contact's force
+// is read after the step (a drum wall layer, granulation).
+int64_t force_block_for(const Model& model, const State& state);
+
 // Kinetic energy (translational + rotational), J.
 double kinetic_energy(const State& state);
 

@@ -3,11 +3,20 @@
 // partner[start[i] .. start[i+1]), sorted by j. A slot whose pair is in
 // contact (touching, or held beyond touching by an adhesive law) names its
 // entry in the store of open contacts, contact[slot] > 0: the entry's
-// history and, each step, its pair force. reverse_* lists, for each
-// particle, the slots where it is the partner, so forces are summed per
-// particle without atomics and in a fixed order (bit-identical for any
-// thread count).
+// history and, when its force must be read later, its pair force.
+//
+// Force blocks: the particles are cut into fixed blocks of force_block
+// consecutive indices (force_block_size: from the particle count alone, never
+// from the thread count). The pair loop adds a contact's force to both
+// particles at once when both lie in one block; a contact between blocks
+// adds it to its owner i at once and leaves it in the store's output, which
+// the partner j adds later through reverse_*: for each particle, the slots
+// where it is the partner and the owner lies in an earlier block. One thread
+// owns each block, so no sum is written by two threads (no atomics), and the
+// order of every sum is fixed by the blocks (bit-identical for any thread
+// count).
 #pragma once
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -15,6 +24,17 @@
 #include "state/contact_history.hpp"
 
 namespace drumdem {
+
+// Particles per force block for n particles: the largest power of two up to
+// n / 32 (so a run of a few thousand particles still splits well between
+// threads), at most kMaxForceBlock (its force and torque sums, 48 B a
+// particle, stay in L2 while its pairs are evaluated).
+inline constexpr int64_t kMaxForceBlock = 1024;
+inline int64_t force_block_size(int64_t n) {
+  int64_t b = 1;
+  while (2 * b <= std::min(kMaxForceBlock, n / 32)) b *= 2;
+  return b;
+}
 
 // Result of this step's force of an open contact (72 B).
 struct PairOutput {
@@ -24,7 +44,7 @@ struct PairOutput {
 };
 
 // Layout, per slot: partner 4 B and contact 4 B (read for every slot every
-// step) and reverse_slot 4 B (read by the gather); a rebuild writes the new
+// step) and, for a slot between blocks, reverse_slot 4 B (read by the gather); a rebuild writes the new
 // list over the old one. Per open contact: its history (120 B) and output (72 B)
 // in the store, and at a rebuild 8 B of carried index plus 4 B of the
 // store's move. A pair that is listed but not touching costs the step its
@@ -37,8 +57,10 @@ struct PairOutput {
 // opens between rebuilds gets the next free entry at the end of the step's
 // pair loop (open_pending: in slot order, the same entries for any thread
 // count); one that closes leaves its entry unnamed (a hole) until the next
-// rebuild. Indices are 32-bit: up to 2^31 slots and open contacts, some
-// 4e8 particles.
+// rebuild. An entry's output holds this step's force only for a contact
+// between blocks (the others are summed at once; with blocks of one
+// particle every contact is between blocks). Indices are 32-bit: up to
+// 2^31 slots and open contacts, some 4e8 particles.
 struct PairList {
   std::vector<int64_t> start;              // size N+1
   std::vector<int32_t> partner;            // 4 B per slot
@@ -46,7 +68,8 @@ struct PairList {
   std::vector<ContactHistory> history;     // the store: entry 0 empty, then the open contacts (and holes)
   std::vector<PairOutput> output;          // this step's force of each store entry; entry 0 zero
   std::vector<int64_t> reverse_start;      // size N+1
-  std::vector<int32_t> reverse_slot;       // 4 B per slot
+  std::vector<int32_t> reverse_slot;       // the slots between blocks, by partner
+  int64_t force_block = 0;                 // particles per force block the reverse index is built for (0: not yet chosen, force_block_size)
   std::vector<double> x0, y0, z0;          // positions at the last build, m
   int64_t builds = 0;
 
@@ -82,7 +105,11 @@ struct PairList {
   // History of the contact in `slot` (the empty contact while it is apart).
   const ContactHistory& history_of(size_t slot) const { return history[contact[slot]]; }
   ContactHistory& history_of(size_t slot) { return history[contact[slot]]; }
+  // This step's force of the contact in `slot`: written for contacts between
+  // force blocks only (and zero for a pair apart).
   const PairOutput& output_of(size_t slot) const { return output[contact[slot]]; }
+  // First particle after the force block of particle i (of n).
+  int64_t block_end(int64_t i, int64_t n) const { return std::min(n, (i / force_block + 1) * force_block); }
   // Open contacts (slots that name a store entry).
   size_t open_contacts() const;
   // Slot of the pair (i, j), or -1 if it is not in the list.

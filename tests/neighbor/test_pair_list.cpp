@@ -100,7 +100,13 @@ PairSet listed(const PairList& L, size_t n) {
       ++seen[s];
     }
   }
-  for (size_t s = 0; s < seen.size(); ++s) EXPECT_EQ(seen[s], 1) << "slot " << s << " in the reverse index";
+  // The reverse index holds exactly the slots between force blocks.
+  EXPECT_GT(L.force_block, 0);
+  for (size_t i = 0; i < n && L.force_block > 0; ++i)
+    for (int64_t s = L.start[i]; s < L.start[i + 1]; ++s) {
+      const bool between = L.partner[s] / L.force_block != static_cast<int64_t>(i) / L.force_block;
+      EXPECT_EQ(seen[s], between ? 1 : 0) << "slot " << s << " in the reverse index";
+    }
   return pairs;
 }
 
@@ -317,6 +323,8 @@ TEST(Step, BitIdenticalOnOneAndTwoThreads) {
     const Particles &a = results[0].particles, &b = results[1].particles;
     ASSERT_EQ(a.size(), b.size());
     EXPECT_GT(results[0].pairs.builds, 1);
+    EXPECT_GT(results[0].pairs.force_block, 1);           // sums within blocks
+    EXPECT_GT(results[0].pairs.reverse_start.back(), 0);  // and between them
     auto same = [](const std::vector<double>& u, const std::vector<double>& v) {
       return u.size() == v.size() && std::memcmp(u.data(), v.data(), u.size() * sizeof(double)) == 0;
     };

@@ -99,6 +99,34 @@ TEST(ContactForces, AreTheNextStepsForcesWithAdhesion) {
   expect_next_step_forces(b.model, b.state);
 }
 
+// Laws in and out of the lanes in one bed (every other particle of a second
+// material, its pairs with the first on the no-slip spring): the step sums
+// a batch's contacts lane by lane and the batch before a contact outside
+// the lanes, so every particle's sums keep slot order, within and between
+// force blocks, and the report agrees bit for bit.
+TEST(ContactForces, AreTheNextStepsForcesWithLawsInAndOutOfTheLanes) {
+  test::ThreadLimit one(1);
+  Bed b = test::periodic_gas();
+  Model& m = b.model;
+  const Material soft = m.materials[0], other{"soft-glass-b", 1.2e7, 0.3, 2500};
+  m.materials = {soft, other};
+  const double damping = damping_ratio_from_restitution(0.8);
+  m.set_pair(0, 0, make_pair_params(soft, soft, laws_of<Hertz, MindlinDeresiewicz>, 0.5, damping, 0.0));
+  m.set_pair(1, 1, make_pair_params(other, other, laws_of<Hertz, MindlinDeresiewicz>, 0.5, damping, 0.0));
+  m.set_pair(0, 1, make_pair_params(soft, other, laws_of<Hertz, MindlinNoSlip>, 0.4, damping, 0.0));
+  for (size_t i = 1; i < b.state.particles.size(); i += 2) b.state.particles.material[i] = 1;
+  adopt(m, b.state);
+  advance(m, b.state, 1500);
+  const PairList& L = b.state.pairs;
+  ASSERT_GT(L.force_block, 1);
+  ASSERT_GT(L.reverse_start.back(), 0);  // some pairs between blocks
+  int mixed = 0;
+  for (const PairContact& c : contact_forces(m, b.state).pairs)
+    mixed += b.state.particles.material[c.i] != b.state.particles.material[c.j];
+  ASSERT_GT(mixed, 5);
+  expect_next_step_forces(m, b.state);
+}
+
 TEST(ContactForces, AreTheNextStepsForcesInADrumWithEndCaps) {
   test::ThreadLimit one(1);
   Bed b = test::drum_bed(3.0, 7, true);
