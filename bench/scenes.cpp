@@ -207,7 +207,6 @@ State restore(const Model& model, const SceneData& d) {
     if (sl >= 0) record[sl] = static_cast<int64_t>(k);
   }
   fresh.pairs.history.reserve(1 + d.pairs.size());
-  fresh.pairs.output.reserve(1 + d.pairs.size());
   for (size_t sl = 0; sl < record.size(); ++sl)
     if (record[sl] >= 0) fresh.pairs.open_contact(sl, d.pairs[record[sl]].history);
   return fresh;

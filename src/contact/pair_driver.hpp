@@ -52,8 +52,12 @@ template <bool Rolling>
 }
 
 // A pair contact that closes: its slot names the empty contact again (the
-// store entry stays unnamed until the next rebuild).
-inline void close_pair_contact(PairList& L, int64_t sl) { L.contact[sl] = 0; }
+// store entry stays unnamed until the next rebuild) and, between blocks, its
+// output is zero (q: its place in between_output, or -1 within a block).
+inline void close_pair_contact(PairList& L, int64_t sl, int64_t q) {
+  L.contact[sl] = 0;
+  if (q >= 0) L.between_output[q] = PairOutput{};
+}
 
 // A pair contact whose laws do not run in lanes, through contact_force, its
 // force into `out`; false once it has closed (its history reset). Out of
@@ -68,10 +72,14 @@ struct PairOwner {
   bool fixed;
   Vec3 velocity, spin;
   int32_t material;
+  int64_t slots_end;     // start[i + 1]
+  uint32_t between_end;  // between_start[i + 1]: i's slots between blocks are numbered up to here
 };
-inline PairOwner pair_owner(const Particles& p, int64_t i, bool layer) {
+inline PairOwner pair_owner(const Particles& p, const PairList& L, int64_t i, bool layer) {
   PairOwner o;
   o.i = i;
+  o.slots_end = L.start[i + 1];
+  o.between_end = L.between_start[i + 1];
   o.x = p.x[i];
   o.y = p.y[i];
   o.z = p.z[i];
@@ -163,12 +171,18 @@ template <bool Rolling>
                dz = loop.image.fold(2, p.z[j] - o.z);
   const double d2 = dx * dx + dy * dy + dz * dz, ri = o.radius, rj = p.radius[j], rsum = ri + rj;
   const uint32_t c = L.contact[sl];
+  const bool local = j < loop.block_end;  // j's sums are this block's: added at once
+  // Where a contact between blocks leaves its force for the partner.
+  const auto between = [&]() -> int64_t {
+    if (local) return -1;
+    return L.between_position[o.between_end - static_cast<uint32_t>(o.slots_end - sl)];
+  };
   if (d2 >= rsum * rsum) {
     // Apart. An open contact closes here unless its law holds it beyond
     // touching (adhesion), which the law then decides below.
     if (c == 0) return;
     if (!model.pair(o.material, p.material[j]).beyond_contact) {
-      close_pair_contact(L, sl);
+      close_pair_contact(L, sl, between());
       return;
     }
   }
@@ -203,7 +217,6 @@ template <bool Rolling>
   }
   ContactHistory& h = L.history[c];
   MdBatch& batch = loop.batch;
-  const bool local = j < loop.block_end;  // j's sums are this block's: added at once
   // Laws evaluated in lanes are queued after their normal step; the
   // others take the generic path, out of line, after the batch before them.
   with_law<TangentialLaws>(
@@ -212,13 +225,13 @@ template <bool Rolling>
           with_law<NormalLaws>(
               pp.laws.normal, [&]<class NL>() __attribute__((always_inline)) {
                 if (!contact_holds<NL>(pp, geo, h)) {
-                  close_pair_contact(L, sl);
+                  close_pair_contact(L, sl, between());
                   return;
                 }
                 const NormalStep ns = NL::step(pp, geo, h);
                 const int k = batch.count;
                 loop.ends[k] = {static_cast<int32_t>(o.i), j, local};
-                PairOutput& out = local ? loop.local[k] : L.output[c];
+                PairOutput& out = local ? loop.local[k] : L.between_output[between()];
                 if constexpr (Rolling) out.rolling = Vec3{};  // a lane without rolling adds zero
                 batch.add(pp, h, out, nrm, geo.relative_velocity, geo.effective_mass, ns);
                 if (Rolling && pp.laws.rolling != 0) batch.add_rolling(pp, geo, h);  // in the same lanes
@@ -233,10 +246,10 @@ template <bool Rolling>
           if (batch.count > 0) finish_batch<Rolling>(loop);  // the sums stay in slot order
           PairOutput out;
           if (!other_pair_contact(pp, geo, loop.dt, h, out)) {
-            close_pair_contact(L, sl);
+            close_pair_contact(L, sl, between());
             return;
           }
-          if (!local) L.output[c] = out;
+          if (!local) L.between_output[between()] = out;
           sum_pair_contact<Rolling>(p, static_cast<int32_t>(o.i), j, local, out);
         }
       });
@@ -254,7 +267,7 @@ void pair_contacts(PairLoop& loop, int64_t lo, int64_t hi, std::vector<PairList:
       loop.block_end = L.block_end(i, n);
       for (int64_t k = i; k < loop.block_end; ++k) loop.p.set_force_torque(k, Vec3{}, Vec3{});
     }
-    const PairOwner o = pair_owner(loop.p, i, loop.layer);
+    const PairOwner o = pair_owner(loop.p, L, i, loop.layer);
     for (int64_t sl = L.start[i]; sl < L.start[i + 1]; ++sl) pair_slot<Rolling>(loop, o, sl, &pending);
   }
   finish_batch<Rolling>(loop);
@@ -268,7 +281,7 @@ void opened_pair_contacts(PairLoop& loop, const std::vector<PairList::Pending>& 
   const auto n = static_cast<int64_t>(loop.p.size());
   for (const PairList::Pending& e : opened) {
     loop.block_end = loop.L.block_end(e.particle, n);
-    pair_slot<Rolling>(loop, pair_owner(loop.p, e.particle, loop.layer), e.slot, nullptr);
+    pair_slot<Rolling>(loop, pair_owner(loop.p, loop.L, e.particle, loop.layer), e.slot, nullptr);
   }
   finish_batch<Rolling>(loop);
 }

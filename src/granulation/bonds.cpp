@@ -21,7 +21,7 @@ void contact_of(const PeriodicImage& image, const Particles& p, const PairList& 
   point = p.position(i) + (p.radius[i] / (p.radius[i] + p.radius[j])) * d;
   // output.force is the force on i; the normal n points from i to j, so a
   // repulsive force on i is along -n.
-  normal_force = dist > 0.0 ? -dot(L.output_of(sl).force, d) / dist : 0.0;
+  normal_force = dist > 0.0 ? -dot(L.output_of(i, sl).force, d) / dist : 0.0;  // blocks of one: kept
 }
 
 // The bond's energy becomes its contact's own surface energy (JKR): the

@@ -29,13 +29,14 @@ constexpr size_t vec = sizeof(std::vector<double>);
 static_assert(sizeof(Wetting) == 7 * vec, "new Wetting field: add it to visit_checkpoint_fields");
 static_assert(sizeof(Particles) == 22 * vec, "new Particles field: add it to visit_particle_fields");
 // Not saved, derived on restore (advance() rebuilds them when their sizes do
-// not match): PairList::output (each step writes an open contact's before
-// any read; zero on restore), State::wall_active and State::drum_active
+// not match): PairList::between_output, between_start and between_position
+// (the reverse index's; each step writes an open contact's output before any
+// read; zero on restore), State::wall_active and State::drum_active
 // (from the histories), State::drum_slot_next (scratch of
 // sim/drum_slots.cpp), PairList::thread_partners, carry_start,
 // carry, moved_to, cursor, thread_open (build scratch), pending (step
 // scratch) and force_block (chosen again by the step, sim/step.cpp).
-static_assert(sizeof(PairList) == 20 * vec + 16, "new PairList field: add it to visit_checkpoint_fields");
+static_assert(sizeof(PairList) == 22 * vec + 16, "new PairList field: add it to visit_checkpoint_fields");
 static_assert(sizeof(State) == sizeof(Particles) + sizeof(PairList) + sizeof(Wetting) + 8 * vec + 8 + sizeof(RunProgress) + sizeof(RunTag) + 16 + 8 +
                                    sizeof(PhaseTimes),
               "new State field: add it to visit_checkpoint_fields");

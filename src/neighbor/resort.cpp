@@ -95,25 +95,29 @@ PairOutput mirrored(const PairOutput& o) {
 void permute_pair_list(PairList& L, const std::vector<int32_t>& order, const std::vector<int32_t>& inverse) {
   const int64_t n = static_cast<int64_t>(order.size());
   if (static_cast<int64_t>(L.start.size()) != n + 1) return;  // never built: nothing to carry
-  const bool outputs = L.output.size() == L.history.size();
   // 1. The open contacts in old slot order, renamed; a store entry whose
   //    pair the renaming reverses is mirrored in place (the store itself
   //    stays as it is: the next build puts it in slot order).
+  //    Their outputs too, where kept (granulation's bonds read them after
+  //    the step that a re-sort follows).
   std::vector<int32_t> owner, partner;  // new names, i < j
   std::vector<uint32_t> entry;
+  std::vector<PairOutput> output;
+  const bool outputs = L.between_start.size() == static_cast<size_t>(n) + 1;
   for (int64_t i = 0; i < n; ++i)
     for (int64_t s = L.start[i]; s < L.start[i + 1]; ++s) {
       const uint32_t c = L.contact[s];
       if (c == 0) continue;
       int32_t a = inverse[i], b = inverse[L.partner[s]];
+      const PairOutput o = outputs ? L.output_of(i, s) : PairOutput{};
       if (a > b) {
         std::swap(a, b);
         L.history[c] = mirrored(L.history[c]);
-        if (outputs) L.output[c] = mirrored(L.output[c]);
       }
       owner.push_back(a);
       partner.push_back(b);
       entry.push_back(c);
+      output.push_back(inverse[i] > inverse[L.partner[s]] ? mirrored(o) : o);
     }
   const auto m = static_cast<int64_t>(owner.size());
   // 2. Their new slots: by owner (a counting sort), then by partner within
@@ -146,6 +150,11 @@ void permute_pair_list(PairList& L, const std::vector<int32_t>& order, const std
   follow(L.y0);
   follow(L.z0);
   refresh_pair_index(L, static_cast<size_t>(n));  // the reverse index; every kept slot is open
+  for (int64_t a = 0; a < n; ++a)
+    for (int64_t k = L.start[a]; k < L.start[a + 1]; ++k) {
+      const int64_t q = L.between_index(a, k);
+      if (q >= 0) L.between_output[q] = output[by_slot[k]];
+    }
 }
 
 void permute_state(State& s, const std::vector<int32_t>& order) {

@@ -49,10 +49,11 @@ void permute_state(State& state, const std::vector<int32_t>& order);
 // (the slots that name a store entry, state/pair_list.hpp), each pair (i, j)
 // renamed, put under its smaller new index with the partners sorted, each
 // slot naming its entry as before; a pair whose order the renaming reverses
-// gets its history and output as seen from the other body (mirrored, in its
-// entry). The pairs apart are dropped (the list is stale: the next build
-// finds them again and puts the store in slot order). The reverse index is
-// rebuilt, x0/y0/z0 follow the particles. 16 B of scratch per open contact.
+// gets its history and output as seen from the other body (mirrored). The
+// pairs apart are dropped (the list is stale: the next build finds them
+// again and puts the store in slot order). The reverse index is rebuilt;
+// the outputs it keeps (state/pair_list.hpp) follow their contacts;
+// x0/y0/z0 follow the particles. 16 B of scratch per open contact.
 void permute_pair_list(PairList& pairs, const std::vector<int32_t>& order, const std::vector<int32_t>& inverse);
 
 // The contact as the other body sees it: the tangential force on the second

@@ -143,9 +143,23 @@ void resize_with_margin(std::vector<T>& v, size_t n) {
   v.resize(n);
 }
 
+// And back: a vector holding more than 1.5x its size (a bed that loosened,
+// as a drum starting to turn does: the turning cascading-3d slice keeps
+// 63 % of its settled contacts) gets the size plus 1/8 at this rebuild; one
+// whose size holds steady is never reallocated.
+template <class T>
+void trim_capacity(std::vector<T>& v) {
+  const size_t n = v.size();
+  if (v.capacity() <= n + n / 2 + 64) return;
+  std::vector<T> kept;
+  kept.reserve(n + n / 8);
+  kept.assign(v.begin(), v.end());
+  v.swap(kept);
+}
+
 // The slots between force blocks, by partner (state/pair_list.hpp), in slot
 // order: a counting sort. Partners are sorted within each owner's slots, so
-// those beyond the owner's block are the last ones.
+// those beyond the owner's block are the last ones. Their outputs zero.
 void build_reverse_index(PairList& L, size_t n) {
   if (L.force_block <= 0) L.force_block = force_block_size(static_cast<int64_t>(n));
   const auto ni = static_cast<int64_t>(n);
@@ -156,15 +170,30 @@ void build_reverse_index(PairList& L, size_t n) {
     return s;
   };
   L.reverse_start.assign(n + 1, 0);
-  for (int64_t i = 0; i < ni; ++i)
-    for (int64_t s = first_between(i); s < L.start[i + 1]; ++s) ++L.reverse_start[L.partner[s] + 1];
+  L.between_start.assign(n + 1, 0);
+  for (int64_t i = 0; i < ni; ++i) {
+    const int64_t first = first_between(i);
+    L.between_start[i + 1] = L.between_start[i] + static_cast<uint32_t>(L.start[i + 1] - first);
+    for (int64_t s = first; s < L.start[i + 1]; ++s) ++L.reverse_start[L.partner[s] + 1];
+  }
   std::partial_sum(L.reverse_start.begin(), L.reverse_start.end(), L.reverse_start.begin());
-  resize_with_margin(L.reverse_slot, static_cast<size_t>(L.reverse_start[n]));
+  const auto between = static_cast<size_t>(L.reverse_start[n]);
+  resize_with_margin(L.reverse_slot, between);
+  resize_with_margin(L.between_position, between);
+  resize_with_margin(L.between_output, between);
+  trim_capacity(L.reverse_slot);
+  trim_capacity(L.between_position);
+  trim_capacity(L.between_output);
+  std::fill(L.between_output.begin(), L.between_output.end(), PairOutput{});
   std::vector<uint32_t>& cursor = L.cursor;
   cursor.assign(L.reverse_start.begin(), L.reverse_start.end() - 1);
+  uint32_t k = 0;
   for (int64_t i = 0; i < ni; ++i)
-    for (int64_t s = first_between(i); s < L.start[i + 1]; ++s)
-      L.reverse_slot[cursor[L.partner[s]]++] = static_cast<int32_t>(s);
+    for (int64_t s = first_between(i); s < L.start[i + 1]; ++s) {
+      const uint32_t q = cursor[L.partner[s]]++;
+      L.reverse_slot[q] = static_cast<int32_t>(s);
+      L.between_position[k++] = q;
+    }
 }
 
 // The open contacts of the old list, by particle i in
@@ -261,7 +290,6 @@ void sort_particles_by_cell(const Model& model, Particles& p) {
 void refresh_pair_index(PairList& L, size_t n) {
   build_reverse_index(L, n);
   if (L.history.empty()) L.close_all();
-  if (L.output.size() != L.history.size()) L.output.assign(L.history.size(), PairOutput{});
 }
 
 void build_pair_list(const Model& model, Particles& p, PairList& L) {
@@ -375,11 +403,10 @@ void build_pair_list(const Model& model, Particles& p, PairList& L) {
   }
   if (have_old) {
     reorder_store(L, static_cast<size_t>(open));
+    trim_capacity(L.history);
   } else {
     L.history.assign(1, ContactHistory{});
   }
-  resize_with_margin(L.output, L.history.size());
-  std::fill(L.output.begin(), L.output.end(), PairOutput{});
   build_reverse_index(L, static_cast<size_t>(n));
 
   L.x0 = p.x;

@@ -15,8 +15,8 @@ namespace drumdem {
 
 // Wrap positions into the box on periodic axes, rebuild the list and carry
 // the open contacts of pairs present before and after (new pairs start
-// apart): the store then holds them in slot order, without holes, their
-// outputs zeroed. One distance pass, in parallel; no allocation once the
+// apart): the store then holds them in slot order, without holes; the
+// outputs between force blocks zero. One distance pass, in parallel; no allocation once the
 // scratch has grown.
 void build_pair_list(const Model& model, Particles& particles, PairList& pairs);
 
@@ -38,8 +38,9 @@ std::vector<int32_t> cell_order(const Model& model, const Particles& particles);
 void sort_particles_by_cell(const Model& model, Particles& particles);
 
 // Rebuild what build_pair_list() derives from start/partner — the reverse
-// index — and size the outputs to the store, zero (for a list restored from
-// a checkpoint). advance() calls it when their sizes do not match the list.
+// index for pairs.force_block, with its outputs zero — (for a list restored
+// from a checkpoint, or other blocks). advance() calls it when their sizes
+// or blocks do not match the list.
 void refresh_pair_index(PairList& pairs, size_t particles);
 
 }  // namespace drumdem

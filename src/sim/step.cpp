@@ -77,14 +77,14 @@ DrumLoad wall_bead_load(const Drum& d, const Particles& p, const PairList& L, in
     load.axial_torque -= dx * force.y - dy * force.x + moment_z;
   };
   for (int64_t sl = L.start[i]; sl < L.start[i + 1]; ++sl) {  // i first: the partner gets -force
-    const PairOutput& o = L.output_of(sl);                    // zero for a pair apart
+    const PairOutput& o = L.output_of(i, sl);                 // zero for a pair apart
     const int64_t j = L.partner[sl];
     on_partner(j, -1.0 * o.force, p.radius[j] * o.moment.z - o.rolling.z);
   }
   for (int64_t q = L.reverse_start[i]; q < L.reverse_start[i + 1]; ++q) {
     const int64_t sl = L.reverse_slot[q];
     if (!L.open(sl)) continue;
-    const PairOutput& o = L.output_of(sl);
+    const PairOutput& o = L.between_output[q];
     const auto it = std::upper_bound(L.start.begin(), L.start.end(), sl);  // the slot's owner
     const int64_t j = it - L.start.begin() - 1;
     on_partner(j, o.force, p.radius[j] * o.moment.z + o.rolling.z);
@@ -192,7 +192,7 @@ StepScene step_scene(const Model& model, State& s) {
   if (L.start.size() != p.size() + 1) {
     s.pair_list_stale = true;  // never built for these particles
     L.force_block = block;
-  } else if (L.history.empty() || L.output.size() != L.history.size() || L.reverse_start.size() != p.size() + 1 ||
+  } else if (L.history.empty() || L.reverse_start.size() != p.size() + 1 || L.between_start.size() != p.size() + 1 ||
              L.force_block != block) {
     L.force_block = block;
     refresh_pair_index(L, p.size());  // a list restored without its derived arrays, or other blocks
@@ -277,10 +277,7 @@ void gather(const StepScene& k, int64_t lo, int64_t hi) {
     if (q0 == q1) continue;
     Vec3 f = p.force(i), t = p.torque(i);
     const double r = p.radius[i];
-    for (int64_t q = q0; q < q1; ++q) {
-      const uint32_t c = L.contact[L.reverse_slot[q]];
-      if (c != 0) add_to_partner<Rolling>(f, t, r, L.output[c]);
-    }
+    for (int64_t q = q0; q < q1; ++q) add_to_partner<Rolling>(f, t, r, L.between_output[q]);  // zero while apart
     p.set_force_torque(i, f, t);
   }
 }

@@ -31,9 +31,7 @@ ContactHistory& PairList::open_contact(size_t slot, const ContactHistory& h) {
   if (history.empty()) history.assign(1, ContactHistory{});
   const size_t k = history.size();
   grow_store(history, k + 1);
-  grow_store(output, k + 1);
   history[k] = h;
-  output[k] = PairOutput{};
   contact[slot] = static_cast<uint32_t>(k);
   return history[k];
 }
@@ -41,7 +39,7 @@ ContactHistory& PairList::open_contact(size_t slot, const ContactHistory& h) {
 void PairList::close_all() {
   std::fill(contact.begin(), contact.end(), 0u);
   history.assign(1, ContactHistory{});
-  output.assign(1, PairOutput{});
+  std::fill(between_output.begin(), between_output.end(), PairOutput{});
 }
 
 void PairList::open_pending(int threads) {
@@ -51,11 +49,9 @@ void PairList::open_pending(int threads) {
   if (total == history.size()) return;
   size_t k = history.size();
   grow_store(history, total);
-  grow_store(output, total);
   for (int t = 0; t < threads; ++t)
     for (const Pending& e : pending[t]) {
       history[k] = ContactHistory{};
-      output[k] = PairOutput{};
       contact[e.slot] = static_cast<uint32_t>(k++);
     }
 }

@@ -3,15 +3,17 @@
 // partner[start[i] .. start[i+1]), sorted by j. A slot whose pair is in
 // contact (touching, or held beyond touching by an adhesive law) names its
 // entry in the store of open contacts, contact[slot] > 0: the entry's
-// history and, when its force must be read later, its pair force.
+// history.
 //
 // Force blocks: the particles are cut into fixed blocks of force_block
 // consecutive indices (force_block_size: from the particle count alone, never
 // from the thread count). The pair loop adds a contact's force to both
 // particles at once when both lie in one block; a contact between blocks
-// adds it to its owner i at once and leaves it in the store's output, which
-// the partner j adds later through reverse_*: for each particle, the slots
-// where it is the partner and the owner lies in an earlier block. One thread
+// adds it to its owner i at once and leaves it in between_output, which the
+// partner j adds later: reverse_* lists, for each particle, the slots where
+// it is the partner and the owner lies in an earlier block, and
+// between_output holds their forces in that order, so the partner reads
+// them in one run. One thread
 // owns each block, so no sum is written by two threads (no atomics), and the
 // order of every sum is fixed by the blocks (bit-identical for any thread
 // count).
@@ -44,31 +46,36 @@ struct PairOutput {
 };
 
 // Layout, per slot: partner 4 B and contact 4 B (read for every slot every
-// step) and, for a slot between blocks, reverse_slot 4 B (read by the gather); a rebuild writes the new
-// list over the old one. Per open contact: its history (120 B) and output (72 B)
-// in the store, and at a rebuild 8 B of carried index plus 4 B of the
-// store's move. A pair that is listed but not touching costs the step its
+// step); per slot between blocks, its reverse_slot and between_position 4 B
+// each and its output 72 B; a rebuild writes the new list over the old one.
+// Per open contact: its history (120 B) in the store, and at a rebuild 8 B
+// of carried index plus 4 B of the store's move. A pair that is listed but not touching costs the step its
 // partner index, its contact index and the partner's position and radius.
 //
-// The store: history[k] and output[k] for k = contact[slot] > 0. Entry 0 is
-// the empty contact (zero history, zero output) that every closed slot
-// names, so a sum over a particle's slots adds zero for pairs apart. A
+// The store: history[k] for k = contact[slot] > 0. Entry 0 is the empty
+// contact (zero history) that every closed slot names. A
 // rebuild puts the open contacts in slot order, entries 1..m; a contact that
 // opens between rebuilds gets the next free entry at the end of the step's
 // pair loop (open_pending: in slot order, the same entries for any thread
 // count); one that closes leaves its entry unnamed (a hole) until the next
-// rebuild. An entry's output holds this step's force only for a contact
-// between blocks (the others are summed at once; with blocks of one
-// particle every contact is between blocks). Indices are 32-bit: up to
-// 2^31 slots and open contacts, some 4e8 particles.
+// rebuild. Indices are 32-bit: up to 2^31 slots and open contacts, some
+// 4e8 particles.
+//
+// between_output[q] is this step's force of the slot reverse_slot[q] while
+// its contact is open, zero while it is apart (the pair loop zeroes it when
+// the contact closes; a rebuild zeroes them all). Owner i's slots between
+// blocks are the last of its slots (partners are sorted), numbered in slot
+// order from between_start[i]; between_position gives each its q.
 struct PairList {
   std::vector<int64_t> start;              // size N+1
   std::vector<int32_t> partner;            // 4 B per slot
   std::vector<uint32_t> contact;           // 4 B per slot: entry in history/output, 0 while the pair is apart
   std::vector<ContactHistory> history;     // the store: entry 0 empty, then the open contacts (and holes)
-  std::vector<PairOutput> output;          // this step's force of each store entry; entry 0 zero
   std::vector<int64_t> reverse_start;      // size N+1
   std::vector<int32_t> reverse_slot;       // the slots between blocks, by partner
+  std::vector<PairOutput> between_output;  // this step's force of each, in reverse-index order
+  std::vector<uint32_t> between_start;     // size N+1: owner i's slots between blocks are numbered from here
+  std::vector<uint32_t> between_position;  // the q of each slot between blocks, in slot order
   int64_t force_block = 0;                 // particles per force block the reverse index is built for (0: not yet chosen, force_block_size)
   std::vector<double> x0, y0, z0;          // positions at the last build, m
   int64_t builds = 0;
@@ -105,11 +112,23 @@ struct PairList {
   // History of the contact in `slot` (the empty contact while it is apart).
   const ContactHistory& history_of(size_t slot) const { return history[contact[slot]]; }
   ContactHistory& history_of(size_t slot) { return history[contact[slot]]; }
-  // This step's force of the contact in `slot`: written for contacts between
-  // force blocks only (and zero for a pair apart).
-  const PairOutput& output_of(size_t slot) const { return output[contact[slot]]; }
   // First particle after the force block of particle i (of n).
   int64_t block_end(int64_t i, int64_t n) const { return std::min(n, (i / force_block + 1) * force_block); }
+  // Place in between_output of owner i's slot sl, or -1 for a slot within
+  // i's block (its force is not kept).
+  int64_t between_index(int64_t i, int64_t sl) const {
+    const int64_t from_end = start[i + 1] - sl, between = between_start[i + 1] - between_start[i];
+    if (from_end > between) return -1;
+    return between_position[between_start[i + 1] - from_end];
+  }
+  // This step's force of the contact in owner i's slot sl: zero for a pair
+  // apart; kept only for a slot between blocks (blocks of one particle keep
+  // every slot's: sim/step.hpp, force_block_for).
+  const PairOutput& output_of(int64_t i, int64_t sl) const {
+    static const PairOutput none{};
+    const int64_t q = between_index(i, sl);
+    return q >= 0 ? between_output[q] : none;
+  }
   // Open contacts (slots that name a store entry).
   size_t open_contacts() const;
   // Slot of the pair (i, j), or -1 if it is not in the list.
@@ -138,9 +157,11 @@ void PairList::each_array(F&& f) const {
   f("pairs.partner", b(partner));
   f("pairs.contact", b(contact));
   f("pairs.history", b(history));
-  f("pairs.output", b(output));
   f("pairs.reverse_start", b(reverse_start));
   f("pairs.reverse_slot", b(reverse_slot));
+  f("pairs.between_output", b(between_output));
+  f("pairs.between_start", b(between_start));
+  f("pairs.between_position", b(between_position));
   f("pairs.x0 y0 z0", b(x0) + b(y0) + b(z0));
   f("pairs.carry_start", b(carry_start));
   f("pairs.cursor", b(cursor));

@@ -75,7 +75,7 @@ PairSet listed(const PairList& L, size_t n) {
   PairSet pairs;
   EXPECT_EQ(L.start.size(), n + 1);
   EXPECT_EQ(L.contact.size(), L.partner.size());
-  EXPECT_EQ(L.output.size(), L.history.size());
+  EXPECT_EQ(L.between_output.size(), static_cast<size_t>(L.reverse_start.back()));
   // The store after a build: the empty contact, then the open contacts in slot order.
   uint32_t entry = 0;
   for (uint32_t c : L.contact) {
@@ -325,6 +325,19 @@ TEST(Step, BitIdenticalOnOneAndTwoThreads) {
     EXPECT_GT(results[0].pairs.builds, 1);
     EXPECT_GT(results[0].pairs.force_block, 1);           // sums within blocks
     EXPECT_GT(results[0].pairs.reverse_start.back(), 0);  // and between them
+    // The gather adds every output between blocks: zero for a pair apart.
+    const PairList& L = results[0].pairs;
+    int64_t open = 0;
+    for (int64_t q = 0; q < L.reverse_start.back(); ++q) {
+      const PairOutput& o = L.between_output[q];
+      if (L.open(L.reverse_slot[q]))
+        ++open;
+      else
+        EXPECT_TRUE(o.force.x == 0.0 && o.force.y == 0.0 && o.force.z == 0.0 && o.moment.x == 0.0 &&
+                    o.moment.y == 0.0 && o.moment.z == 0.0)
+            << "output " << q << " of a pair apart";
+    }
+    EXPECT_GT(open, 0);
     auto same = [](const std::vector<double>& u, const std::vector<double>& v) {
       return u.size() == v.size() && std::memcmp(u.data(), v.data(), u.size() * sizeof(double)) == 0;
     };

@@ -91,7 +91,10 @@ void expect_same_state_by_id(const State& a, const State& b) {
       const bool turned = u > v;
       ASSERT_TRUE(M.open(t));
       EXPECT_TRUE(same_bytes(turned ? mirrored(L.history_of(sl)) : L.history_of(sl), M.history_of(t)));
-      EXPECT_TRUE(same_bytes(turned ? mirrored(L.output_of(sl)) : L.output_of(sl), M.output_of(t)));
+      const int32_t owner = std::min(u, v);  // kept outputs follow (all of them with blocks of one)
+      if (L.between_index(static_cast<int64_t>(i), sl) >= 0 && M.between_index(owner, t) >= 0) {
+        EXPECT_TRUE(same_bytes(turned ? mirrored(L.output_of(i, sl)) : L.output_of(i, sl), M.output_of(owner, t)));
+      }
     }
   EXPECT_EQ(open, static_cast<int64_t>(M.open_contacts()));
   ASSERT_EQ(M.reverse_slot.size(), M.partner.size());
