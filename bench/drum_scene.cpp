@@ -182,6 +182,10 @@ BedBenchResult time_turning_drum(SettledDrum& d, const DrumBenchOptions& o) {
   State& s = d.state;
   override_laws(model, o.normal, o.tangential);
   if (o.sort_interval >= 0) model.sort_interval = o.sort_interval;
+  // In today's cell order, as a run's last re-sort leaves it (a cached
+  // settle keeps the order of the build that made it); then shuffled if asked.
+  permute_state(s, cell_order(model, s.particles));
+  s.pair_list_stale = true;
   if (o.shuffle_seed > 0) shuffle_particles(s, o.shuffle_seed);
   if (!o.lammps_data.empty()) write_lammps_data(model, s, o.lammps_data);
   if (std::getenv("DRUMDEM_BENCH_VERBOSE")) {  // describe the settled bed on stderr
