@@ -99,8 +99,8 @@ struct PairLoop {
   double dt;
   Particles& p;
   PairList& L;
-  bool layer;     // the drum has a wall layer (boundary/wall_layer.hpp)
-  int64_t& deep;  // smallest i of a contact overlapping beyond the smaller radius
+  bool layer;             // the drum has a wall layer (boundary/wall_layer.hpp)
+  int64_t& deep;          // smallest i of a contact overlapping beyond the smaller radius
   int64_t block_end = 0;  // first particle after the current owner's force block
   MdBatch batch;
   // Per lane of the batch: the pair, and whether the partner shares the
