@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <bit>
 #include <cmath>
 #include <numeric>
 
@@ -253,29 +252,22 @@ std::vector<int32_t> cell_order(const Model& model, const Particles& p) {
   std::iota(order.begin(), order.end(), 0);
   if (n < 2) return order;
   const CellGrid g = make_grid(model, p, 2.0 * max_radius(p) + model.skin);
-  // Axes by cell count, most cells first: their bits lead at each level of
-  // the Morton key; each axis gives the bits its count needs, so the key
-  // has about log2(cells) <= log2(2 N) + 3 bits.
+  // Axes by cell count, most cells outermost: a cell's 26 neighbours then
+  // lie within (count of the two other axes) cells of it in this order.
   std::array<int, 3> axes{0, 1, 2};
   std::stable_sort(axes.begin(), axes.end(), [&](int a, int b) { return g.count[a] > g.count[b]; });
-  std::array<int, 3> bits{};
-  for (int a = 0; a < 3; ++a) bits[a] = std::bit_width(static_cast<unsigned>(g.count[a] - 1));
   const Domain& d = model.domain;
   const std::array<const std::vector<double>*, 3> pos{&p.x, &p.y, &p.z};
   const std::array<double, 3> lo{d.lower.x, d.lower.y, d.lower.z}, len{d.length().x, d.length().y, d.length().z};
   std::vector<int64_t> key(n);
   for (size_t i = 0; i < n; ++i) {
-    uint64_t k = 0;
-    int c[3];
-    for (int a = 0; a < 3; ++a) {
+    int64_t k = 0;
+    for (int a : axes) {
       double v = (*pos[a])[i];
       if (d.periodic[a]) v -= len[a] * std::floor((v - lo[a]) / len[a]);  // as the build wraps it
-      c[a] = g.coord(a, v);
+      k = k * g.count[a] + g.coord(a, v);
     }
-    for (int bit = bits[axes[0]] - 1; bit >= 0; --bit)
-      for (int a : axes)
-        if (bit < bits[a]) k = k << 1 | ((static_cast<uint64_t>(c[a]) >> bit) & 1u);
-    key[i] = static_cast<int64_t>(k);
+    key[i] = k;
   }
   std::sort(order.begin(), order.end(),
             [&](int32_t a, int32_t b) { return key[a] < key[b] || (key[a] == key[b] && p.id[a] < p.id[b]); });

@@ -21,15 +21,13 @@ namespace drumdem {
 void build_pair_list(const Model& model, Particles& particles, PairList& pairs);
 
 // The cell order of the particles: new particle k is old particle order[k].
-// Along a Morton (Z-order) curve through the cells of the list's grid
-// (2 R_max + skin; the bits of the axis of most cells first), so that
-// consecutive particles fill compact regions: a cell's neighbours mostly lie
-// within a short index window (cache use in the pair loop), and a force
-// block (state/pair_list.hpp) has few pairs with other blocks (13.6 % of
-// the slots on the turning cascading-3d slice with blocks of 1,024, against
-// 30 % in row order). Ties by id, so the order depends on the positions and
-// ids alone. Periodic coordinates are folded into the box for the key (the
-// positions are not changed).
+// Lexicographic in the coordinates of the cells of the list's grid (2 R_max
+// + skin), the axis of most cells outermost, so the particles a cell's
+// neighbours hold lie within a short index window (better cache use in the
+// pair loop and the build); ties by id, so the order depends on the
+// positions and ids alone. A Morton curve instead (tried 2026-12-24, see
+// docs/performance.md) halved the pairs between force blocks but cost the
+// bed on two threads 10 % and the build out of cache 2.7x.
 std::vector<int32_t> cell_order(const Model& model, const Particles& particles);
 
 // Reorder particles in cell order. Only before the first build: it
