@@ -151,9 +151,11 @@ void finish_batch(PairLoop& loop) {
 }
 
 // Slot sl = (i, j) of owner o. A slot whose contact is open (touching, or
-// held beyond touching by an adhesive law) gets its force in its store
-// entry; one apart and not open is skipped after the distance test (its
-// contact closes once, when it separates). A pair that touches while its
+// held beyond touching by an adhesive law) has its history in its store
+// entry and its force summed into both particles (sum_pair_contact; a
+// partner in a later block through between_output); one apart and not
+// open is skipped after the distance test (its contact closes once, when
+// it separates). A pair that touches while its
 // slot names no contact joins `pending` (given: the first pass), and is
 // evaluated once open_pending has given it an entry. The laws are
 // dispatched on the pair's ids (contact/law_registry.hpp); those that run

@@ -142,16 +142,19 @@ void resize_with_margin(std::vector<T>& v, size_t n) {
   v.resize(n);
 }
 
-// And back: a vector holding more than 1.5x its size (a bed that loosened,
-// as a drum starting to turn does: the turning cascading-3d slice keeps
-// 63 % of its settled contacts) gets the size plus 1/8 at this rebuild; one
-// whose size holds steady is never reallocated.
+// And back: a vector whose capacity is more than 1.5x what it needs
+// (`need`: its size, or for the store its size before the rebuild dropped
+// the holes, which the contacts opening before the next rebuild fill
+// again) gets the need plus 1/8 at this rebuild: a bed that loosened, as
+// a drum starting to turn does (the turning cascading-3d slice keeps 63 %
+// of its settled contacts), gives its memory back; one whose need holds
+// steady is never reallocated.
 template <class T>
-void trim_capacity(std::vector<T>& v) {
-  const size_t n = v.size();
-  if (v.capacity() <= n + n / 2 + 64) return;
+void trim_capacity(std::vector<T>& v, size_t need) {
+  need = std::max(need, v.size());
+  if (v.capacity() <= need + need / 2 + 64) return;
   std::vector<T> kept;
-  kept.reserve(n + n / 8);
+  kept.reserve(need + need / 8);
   kept.assign(v.begin(), v.end());
   v.swap(kept);
 }
@@ -180,9 +183,9 @@ void build_reverse_index(PairList& L, size_t n) {
   resize_with_margin(L.reverse_slot, between);
   resize_with_margin(L.between_position, between);
   resize_with_margin(L.between_output, between);
-  trim_capacity(L.reverse_slot);
-  trim_capacity(L.between_position);
-  trim_capacity(L.between_output);
+  trim_capacity(L.reverse_slot, between);
+  trim_capacity(L.between_position, between);
+  trim_capacity(L.between_output, between);
   std::fill(L.between_output.begin(), L.between_output.end(), PairOutput{});
   std::vector<uint32_t>& cursor = L.cursor;
   cursor.assign(L.reverse_start.begin(), L.reverse_start.end() - 1);
@@ -394,8 +397,9 @@ void build_pair_list(const Model& model, Particles& p, PairList& L) {
       }
   }
   if (have_old) {
+    const size_t peak = L.history.size();  // open contacts and holes: what the store held at most since the last build
     reorder_store(L, static_cast<size_t>(open));
-    trim_capacity(L.history);
+    trim_capacity(L.history, peak);
   } else {
     L.history.assign(1, ContactHistory{});
   }
