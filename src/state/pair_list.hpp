@@ -13,10 +13,9 @@
 // partner j adds later: reverse_* lists, for each particle, the slots where
 // it is the partner and the owner lies in an earlier block, and
 // between_output holds their forces in that order, so the partner reads
-// them in one run. One thread
-// owns each block, so no sum is written by two threads (no atomics), and the
-// order of every sum is fixed by the blocks (bit-identical for any thread
-// count).
+// them in one run. One thread owns each block, so no sum is written by two
+// threads (no atomics), and the order of every sum is fixed by the blocks
+// (bit-identical for any thread count).
 #pragma once
 #include <algorithm>
 #include <cstdint>
@@ -49,12 +48,13 @@ struct PairOutput {
 // step); per slot between blocks, its reverse_slot and between_position 4 B
 // each and its output 72 B; a rebuild writes the new list over the old one.
 // Per open contact: its history (120 B) in the store, and at a rebuild 8 B
-// of carried index plus 4 B of the store's move. A pair that is listed but not touching costs the step its
-// partner index, its contact index and the partner's position and radius.
+// of carried index plus 4 B of the store's move. A pair that is listed but
+// not touching costs the step its partner index, its contact index and the
+// partner's position and radius.
 //
 // The store: history[k] for k = contact[slot] > 0. Entry 0 is the empty
-// contact (zero history) that every closed slot names. A
-// rebuild puts the open contacts in slot order, entries 1..m; a contact that
+// contact (zero history) that every closed slot names. A rebuild puts the
+// open contacts in slot order, entries 1..m; a contact that
 // opens between rebuilds gets the next free entry at the end of the step's
 // pair loop (open_pending: in slot order, the same entries for any thread
 // count); one that closes leaves its entry unnamed (a hole) until the next
@@ -69,7 +69,7 @@ struct PairOutput {
 struct PairList {
   std::vector<int64_t> start;              // size N+1
   std::vector<int32_t> partner;            // 4 B per slot
-  std::vector<uint32_t> contact;           // 4 B per slot: entry in history/output, 0 while the pair is apart
+  std::vector<uint32_t> contact;           // 4 B per slot: entry in history, 0 while the pair is apart
   std::vector<ContactHistory> history;     // the store: entry 0 empty, then the open contacts (and holes)
   std::vector<int64_t> reverse_start;      // size N+1
   std::vector<int32_t> reverse_slot;       // the slots between blocks, by partner
