@@ -79,22 +79,18 @@ struct ContactEvaluator::Impl {
     rolling = has_rolling(m);
   }
 
-  // The contact of a slot into particle sums, as the step adds it
-  // (contact/pair_driver.hpp): to the owner, or to the partner.
-  void add_owner(Vec3& f, Vec3& t, int32_t i, const PairResult& r) const {
+  // The contact of a slot into particle k's sums, as the step adds it
+  // (contact/pair_driver.hpp): k its owner, or its partner.
+  void add(Vec3& f, Vec3& t, int32_t k, const PairResult& r, bool partner) const {
     const PairOutput o{r.force, r.moment, r.rolling};
+    const double radius = p->radius[k];
     if (rolling)
-      add_to_owner<true>(f, t, p->radius[i], o);
+      partner ? add_to_partner<true>(f, t, radius, o) : add_to_owner<true>(f, t, radius, o);
     else
-      add_to_owner<false>(f, t, p->radius[i], o);
+      partner ? add_to_partner<false>(f, t, radius, o) : add_to_owner<false>(f, t, radius, o);
   }
-  void add_partner(Vec3& f, Vec3& t, int32_t j, const PairResult& r) const {
-    const PairOutput o{r.force, r.moment, r.rolling};
-    if (rolling)
-      add_to_partner<true>(f, t, p->radius[j], o);
-    else
-      add_to_partner<false>(f, t, p->radius[j], o);
-  }
+  void add_owner(Vec3& f, Vec3& t, int32_t i, const PairResult& r) const { add(f, t, i, r, false); }
+  void add_partner(Vec3& f, Vec3& t, int32_t j, const PairResult& r) const { add(f, t, j, r, true); }
 
   // Whether the next step finds the contact of slot sl (pair i, j) open when
   // it begins (else it opens during the step, and is summed after the

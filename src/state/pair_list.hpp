@@ -37,6 +37,12 @@ inline int64_t force_block_size(int64_t n) {
   return b;
 }
 
+// Bytes a vector holds (its capacity): what each_array reports.
+template <class V>
+size_t capacity_bytes(const V& v) {
+  return v.capacity() * sizeof(typename V::value_type);
+}
+
 // Result of this step's force of an open contact (72 B).
 struct PairOutput {
   Vec3 force;   // total contact force on particle i (the partner gets -force), N
@@ -152,7 +158,7 @@ struct PairList {
 
 template <class F>
 void PairList::each_array(F&& f) const {
-  const auto b = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+  const auto b = [](const auto& v) { return capacity_bytes(v); };
   f("pairs.start", b(start));
   f("pairs.partner", b(partner));
   f("pairs.contact", b(contact));

@@ -75,7 +75,7 @@ struct State {
   // included; bytes() is their sum (bench's bytes_per_particle).
   template <class F>
   void each_array(F&& f) const {
-    const auto b = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+    const auto b = [](const auto& v) { return capacity_bytes(v); };
     f("particles", particles.bytes());
     pairs.each_array(f);
     f("wall_history", b(wall_history));
