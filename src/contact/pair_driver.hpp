@@ -51,11 +51,12 @@ template <bool Rolling>
     torque += radius * o.moment;
 }
 
-// A pair contact that closes: its slot names the empty contact again (the
-// store entry stays unnamed until the next rebuild) and, between blocks, its
-// output is zero (q: its place in between_output, or -1 within a block).
-inline void close_pair_contact(PairList& L, int64_t sl, int64_t q) {
-  L.contact[sl] = 0;
+// A pair contact that closes (by thread t): its slot names the empty
+// contact again (its store entry a hole, PairList::close_contact) and,
+// between blocks, its output is zero (q: its place in between_output, or -1
+// within a block).
+inline void close_pair_contact(PairList& L, int t, int64_t sl, int64_t q) {
+  L.close_contact(static_cast<size_t>(sl), t);
   if (q >= 0) L.between_output[q] = PairOutput{};
 }
 
@@ -101,6 +102,7 @@ struct PairLoop {
   PairList& L;
   bool layer;             // the drum has a wall layer (boundary/wall_layer.hpp)
   int64_t& deep;          // smallest i of a contact overlapping beyond the smaller radius
+  int thread;             // this thread's number (its list of closed contacts)
   int64_t block_end = 0;  // first particle after the current owner's force block
   MdBatch batch;
   // Per lane of the batch: the pair, and whether the partner shares the
@@ -184,7 +186,7 @@ template <bool Rolling>
     // touching (adhesion), which the law then decides below.
     if (c == 0) return;
     if (!model.pair(o.material, p.material[j]).beyond_contact) {
-      close_pair_contact(L, sl, between());
+      close_pair_contact(L, loop.thread, sl, between());
       return;
     }
   }
@@ -227,7 +229,7 @@ template <bool Rolling>
           with_law<NormalLaws>(
               pp.laws.normal, [&]<class NL>() __attribute__((always_inline)) {
                 if (!contact_holds<NL>(pp, geo, h)) {
-                  close_pair_contact(L, sl, between());
+                  close_pair_contact(L, loop.thread, sl, between());
                   return;
                 }
                 const NormalStep ns = NL::step(pp, geo, h);
@@ -248,7 +250,7 @@ template <bool Rolling>
           if (batch.count > 0) finish_batch<Rolling>(loop);  // the sums stay in slot order
           PairOutput out;
           if (!other_pair_contact(pp, geo, loop.dt, h, out)) {
-            close_pair_contact(L, sl, between());
+            close_pair_contact(L, loop.thread, sl, between());
             return;
           }
           if (!local) L.between_output[between()] = out;

@@ -19,6 +19,7 @@ namespace {
 static_assert(std::endian::native == std::endian::little, "checkpoints are written little-endian");
 // Raw structs in the file: a change of layout needs a new checkpoint_version.
 static_assert(sizeof(ContactHistory) == 120 && std::is_trivially_copyable_v<ContactHistory>);
+static_assert(sizeof(StoreEntry) == 128 && std::is_trivially_copyable_v<StoreEntry>);
 static_assert(sizeof(PairOutput) == 72 && std::is_trivially_copyable_v<PairOutput>);
 static_assert(sizeof(DrumLoad) == 32 && std::is_trivially_copyable_v<DrumLoad>);
 static_assert(sizeof(RunProgress) == 96 && std::is_trivially_copyable_v<RunProgress>);
@@ -35,8 +36,10 @@ static_assert(sizeof(Particles) == 22 * vec, "new Particles field: add it to vis
 // (from the histories), State::drum_slot_next (scratch of
 // sim/drum_slots.cpp), PairList::thread_partners, carry_start,
 // carry, moved_to, cursor, thread_open (build scratch), pending (step
-// scratch) and force_block (chosen again by the step, sim/step.cpp).
-static_assert(sizeof(PairList) == 22 * vec + 16, "new PairList field: add it to visit_checkpoint_fields");
+// scratch), force_block (chosen again by the step, sim/step.cpp), and holes,
+// closed and holes_known (the store's holes: derived from the slots by the
+// first open_pending, state/pair_list.hpp).
+static_assert(sizeof(PairList) == 24 * vec + 24, "new PairList field: add it to visit_checkpoint_fields");
 static_assert(sizeof(State) == sizeof(Particles) + sizeof(PairList) + sizeof(Wetting) + 8 * vec + 8 + sizeof(RunProgress) + sizeof(RunTag) + 16 + 8 +
                                    sizeof(PhaseTimes),
               "new State field: add it to visit_checkpoint_fields");
@@ -156,7 +159,7 @@ std::string inconsistency(const State& s, const Header& h) {
     }
     // The store of open contacts (state/pair_list.hpp): entry 0 the empty
     // contact, each other entry named by one slot at most.
-    const ContactHistory empty{};
+    const StoreEntry empty{};
     if (L.history.empty() || std::memcmp(&L.history[0], &empty, sizeof empty) != 0)
       return "pairs.history[0] is not the empty contact";
     std::vector<uint8_t> named(L.history.size(), 0);

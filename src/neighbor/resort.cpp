@@ -112,7 +112,7 @@ void permute_pair_list(PairList& L, const std::vector<int32_t>& order, const std
       const PairOutput o = outputs ? L.output_of(i, s) : PairOutput{};
       if (a > b) {
         std::swap(a, b);
-        L.history[c] = mirrored(L.history[c]);
+        static_cast<ContactHistory&>(L.history[c]) = mirrored(L.history[c]);
       }
       owner.push_back(a);
       partner.push_back(b);

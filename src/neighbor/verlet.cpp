@@ -104,8 +104,10 @@ int stencil_ranges(const CellGrid& g, const std::array<bool, 3>& periodic, int i
   std::array<std::array<int, 2>, 3> runs{};
   int nr = 0;
   for (int k = 0; k < nx; ++k) {
-    if (nr > 0 && runs[nr - 1][1] == xs[k]) ++runs[nr - 1][1];
-    else runs[nr++] = {xs[k], xs[k] + 1};
+    if (nr > 0 && runs[nr - 1][1] == xs[k])
+      ++runs[nr - 1][1];
+    else
+      runs[nr++] = {xs[k], xs[k] + 1};
   }
   int n = 0;
   for (int c = 0; c < nz; ++c)
@@ -142,17 +144,17 @@ void resize_with_margin(std::vector<T>& v, size_t n) {
   v.resize(n);
 }
 
-// And back: a vector whose capacity is more than 1.5x what it needs
+// And back: a vector whose capacity is more than 1.25x what it needs
 // (`need`: its size, or for the store its size before the rebuild dropped
 // the holes, which the contacts opening before the next rebuild fill
 // again) gets the need plus 1/8 at this rebuild: a bed that loosened, as
 // a drum starting to turn does (the turning cascading-3d slice keeps 63 %
 // of its settled contacts), gives its memory back; one whose need holds
-// steady is never reallocated.
+// within 1/8 is never reallocated (grown by 1/8, trimmed beyond 1/4).
 template <class T>
 void trim_capacity(std::vector<T>& v, size_t need) {
   need = std::max(need, v.size());
-  if (v.capacity() <= need + need / 2 + 64) return;
+  if (v.capacity() <= need + need / 4 + 64) return;
   std::vector<T> kept;
   kept.reserve(need + need / 8);
   kept.assign(v.begin(), v.end());
@@ -212,6 +214,7 @@ void carry_open_contacts(PairList& L, int64_t n) {
   }
   std::partial_sum(L.carry_start.begin(), L.carry_start.end(), L.carry_start.begin());
   resize_with_margin(L.carry, static_cast<size_t>(L.carry_start[n]));
+  trim_capacity(L.carry, L.carry.size());
 #pragma omp parallel for schedule(static) num_threads(threads_for(n))
   for (int64_t i = 0; i < n; ++i) {
     int64_t o = L.carry_start[i];
@@ -227,12 +230,12 @@ void carry_open_contacts(PairList& L, int64_t n) {
 // empty contact and the open contacts in slot order, entries 1..open.
 void reorder_store(PairList& L, size_t open) {
   std::vector<uint32_t>& to = L.moved_to;
-  std::vector<ContactHistory>& h = L.history;
+  std::vector<StoreEntry>& h = L.history;
   for (size_t k = 1; k < to.size(); ++k) {
     uint32_t d = to[k];
     if (d == 0 || d == k) continue;
     to[k] = 0;
-    ContactHistory moving = h[k];
+    StoreEntry moving = h[k];
     for (;;) {
       const uint32_t next = to[d];  // where the entry now at d goes (0: nothing to keep there)
       if (next == 0) {
@@ -305,9 +308,12 @@ void build_pair_list(const Model& model, Particles& p, PairList& L) {
 
   if (have_old) carry_open_contacts(L, n);
   L.moved_to.assign(have_old ? L.history.size() : 0, 0u);
+  trim_capacity(L.moved_to, L.moved_to.size());
 
   // The new list is written over the old one: its open contacts are in
   // L.carry now, and nothing else of it is read again.
+  const auto listed =
+      static_cast<int64_t>(L.partner.size());  // the old list's slots: each thread's share sizes its buffer
   std::vector<int64_t>& next_start = L.start;
   next_start.assign(n + 1, 0);
   if (L.thread_partners.size() < 2 * static_cast<size_t>(omp_get_max_threads()))
@@ -322,9 +328,13 @@ void build_pair_list(const Model& model, Particles& p, PairList& L) {
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
     const int64_t lo = n * t / nt, hi = n * (t + 1) / nt;
-    std::vector<int32_t>& found = L.thread_partners[2 * t];
+    // Thread 0's partners go straight into place (its range starts at slot
+    // 0); the others' wait in their own buffers until the offsets are known.
+    std::vector<int32_t>& found = t == 0 ? L.partner : L.thread_partners[2 * t];
     std::vector<int32_t>& candidates = L.thread_partners[2 * t + 1];
     found.clear();
+    const auto share = static_cast<size_t>(n > 0 ? listed * (hi - lo) / n : 0);
+    if (found.capacity() < share) found.reserve(share + share / 8);
     std::array<CellRange, 18> ranges;
     int64_t stencil_of = -1;  // particles come mostly in cell order: reuse the stencil
     int m = 0;
@@ -355,6 +365,8 @@ void build_pair_list(const Model& model, Particles& p, PairList& L) {
           count += (j > i) & (dx * dx + dy * dy + dz * dz < reach * reach);
         }
       std::sort(out, out + count);
+      const size_t now = found.size() + static_cast<size_t>(count);
+      if (now > found.capacity()) found.reserve(now + now / 8);  // 1/8 beyond, not std::vector's 2x
       found.insert(found.end(), out, out + count);
       next_start[i + 1] = count;
     }
@@ -362,10 +374,12 @@ void build_pair_list(const Model& model, Particles& p, PairList& L) {
 #pragma omp single
     {
       std::partial_sum(next_start.begin(), next_start.end(), next_start.begin());
-      resize_with_margin(L.partner, next_start[n]);  // rewritten in place, as the contacts
+      resize_with_margin(L.partner, next_start[n]);  // thread 0's partners kept; the contacts rewritten in place
       resize_with_margin(L.contact, next_start[n]);
+      trim_capacity(L.partner, L.partner.size());
+      trim_capacity(L.contact, L.contact.size());
     }
-    std::copy(found.begin(), found.end(), L.partner.begin() + next_start[lo]);
+    if (t != 0) std::copy(found.begin(), found.end(), L.partner.begin() + next_start[lo]);
     // Carry the contacts: merge each i's old open contacts (sorted by j)
     // into its new sorted partner list, first naming the old entries.
     int64_t carried = 0;
@@ -401,8 +415,9 @@ void build_pair_list(const Model& model, Particles& p, PairList& L) {
     reorder_store(L, static_cast<size_t>(open));
     trim_capacity(L.history, peak);
   } else {
-    L.history.assign(1, ContactHistory{});
+    L.history.assign(1, StoreEntry{});
   }
+  L.clear_holes();  // the store is compact
   build_reverse_index(L, static_cast<size_t>(n));
 
   L.x0 = p.x;

@@ -246,7 +246,7 @@ void rebuild_if_stale(const Model& model, State& s) {
 // them all, in slot order, once every thread is done), then each thread
 // evaluates its own. No entry is written by two threads: no atomics.
 void pair_forces(const StepScene& k, ParticleRange range, int64_t& deep) {
-  PairLoop loop{k.model, k.image, k.dt, k.p, k.L, k.layer, deep, 0, {}, {}, {}};
+  PairLoop loop{k.model, k.image, k.dt, k.p, k.L, k.layer, deep, omp_get_thread_num(), 0, {}, {}, {}};
   std::vector<PairList::Pending>& opened = k.L.pending[omp_get_thread_num()];
   opened.clear();
   if (k.rolling)
@@ -446,6 +446,7 @@ void advance(const Model& model, State& s, int64_t steps) {
   const int64_t n = k.n;
   const int threads = threads_for(n);
   if (s.pairs.pending.size() < static_cast<size_t>(threads)) s.pairs.pending.resize(threads);
+  if (s.pairs.closed.size() < static_cast<size_t>(threads)) s.pairs.closed.resize(threads);
   for (int64_t step = 0; step < steps; ++step) {
     const StepCoefficients c = step_coefficients(k);
     const double t0 = omp_get_wtime();

@@ -43,17 +43,27 @@ size_t capacity_bytes(const V& v) {
   return v.capacity() * sizeof(typename V::value_type);
 }
 
+// An entry of the store of open contacts: a contact's history on two whole
+// cache lines, one 128 B pair of them (120 B and 8 B unused), so two
+// threads that write different entries never write one line or one pair
+// the prefetcher fetches together (a hole can go to a contact that the
+// other thread evaluates).
+struct alignas(128) StoreEntry : ContactHistory {
+  uint64_t unused = 0;  // zero: the checkpoint writes the entries' bytes
+};
+static_assert(sizeof(StoreEntry) == 128);
+
 // Result of this step's force of an open contact (72 B).
 struct PairOutput {
-  Vec3 force;   // total contact force on particle i (the partner gets -force), N
-  Vec3 moment;  // -n x T_total; torque on each particle is its radius times this, N
+  Vec3 force;    // total contact force on particle i (the partner gets -force), N
+  Vec3 moment;   // -n x T_total; torque on each particle is its radius times this, N
   Vec3 rolling;  // rolling resistance torque on particle i (the partner gets -rolling), N m
 };
 
 // Layout, per slot: partner 4 B and contact 4 B (read for every slot every
 // step); per slot between blocks, its reverse_slot and between_position 4 B
 // each and its output 72 B; a rebuild writes the new list over the old one.
-// Per open contact: its history (120 B) in the store, and at a rebuild 8 B
+// Per open contact: its history (128 B) in the store, and at a rebuild 8 B
 // of carried index plus 4 B of the store's move. A pair that is listed but
 // not touching costs the step its partner index, its contact index and the
 // partner's position and radius.
@@ -61,10 +71,10 @@ struct PairOutput {
 // The store: history[k] for k = contact[slot] > 0. Entry 0 is the empty
 // contact (zero history) that every closed slot names. A rebuild puts the
 // open contacts in slot order, entries 1..m; a contact that
-// opens between rebuilds gets the next free entry at the end of the step's
-// pair loop (open_pending: in slot order, the same entries for any thread
-// count); one that closes leaves its entry unnamed (a hole) until the next
-// rebuild. Indices are 32-bit: up to 2^31 slots and open contacts, some
+// closes leaves its entry unnamed (a hole); one that opens between rebuilds
+// gets a hole near its slot's neighbours, or the next entry at the end, at the end of the
+// step's pair loop (open_pending: in slot order, the same entries for any
+// thread count). Indices are 32-bit: up to 2^31 slots and open contacts, some
 // 4e8 particles.
 //
 // between_output[q] is this step's force of the slot reverse_slot[q] while
@@ -76,14 +86,15 @@ struct PairList {
   std::vector<int64_t> start;              // size N+1
   std::vector<int32_t> partner;            // 4 B per slot
   std::vector<uint32_t> contact;           // 4 B per slot: entry in history, 0 while the pair is apart
-  std::vector<ContactHistory> history;     // the store: entry 0 empty, then the open contacts (and holes)
+  std::vector<StoreEntry> history;         // the store: entry 0 empty, then the open contacts (and holes)
   std::vector<int64_t> reverse_start;      // size N+1
   std::vector<int32_t> reverse_slot;       // the slots between blocks, by partner
   std::vector<PairOutput> between_output;  // this step's force of each, in reverse-index order
   std::vector<uint32_t> between_start;     // size N+1: owner i's slots between blocks are numbered from here
   std::vector<uint32_t> between_position;  // the q of each slot between blocks, in slot order
-  int64_t force_block = 0;                 // particles per force block the reverse index is built for (0: not yet chosen, force_block_size)
-  std::vector<double> x0, y0, z0;          // positions at the last build, m
+  int64_t force_block =
+      0;  // particles per force block the reverse index is built for (0: not yet chosen, force_block_size)
+  std::vector<double> x0, y0, z0;  // positions at the last build, m
   int64_t builds = 0;
 
   // Scratch kept between rebuilds so a rebuild does not allocate once warm.
@@ -112,6 +123,19 @@ struct PairList {
     uint32_t slot;
   };
   std::vector<std::vector<Pending>> pending;
+  // The store's holes, entries no slot names (a contact closed there since
+  // the last rebuild), ascending: open_pending gives them to the contacts
+  // that open, each near its slot's neighbours' entries, so the store holds
+  // about as many entries as contacts were open at once since the rebuild,
+  // not one for every contact since then, and stays near slot order. Which
+  // entries are holes follows from the slots alone, so the reuse is the
+  // same for any thread count and after a resume (holes_known false, as in
+  // a restored state: the next open_pending derives them from the slots).
+  // Per thread, the entries its contacts left this step (close_contact),
+  // merged in by open_pending.
+  std::vector<uint32_t> holes;
+  std::vector<std::vector<uint32_t>> closed;
+  bool holes_known = false;
 
   size_t slots() const { return partner.size(); }
   bool open(size_t slot) const { return contact[slot] != 0; }
@@ -139,14 +163,23 @@ struct PairList {
   size_t open_contacts() const;
   // Slot of the pair (i, j), or -1 if it is not in the list.
   int64_t find(int32_t i, int32_t j) const;
+  // The contact of `slot` closes (by thread t): the slot names the empty
+  // contact, its entry becomes a hole.
+  void close_contact(size_t slot, int t) {
+    closed[t].push_back(contact[slot]);
+    contact[slot] = 0;
+  }
+  // Forget the holes and what each thread closed (a rebuild compacts the store).
+  void clear_holes();
   // Open the contact of `slot` (apart) with history h at a new store entry,
   // outside the step (tests, restored scenes); returns its history.
   ContactHistory& open_contact(size_t slot, const ContactHistory& h);
   // Close every contact: the store holds the empty contact only.
   void close_all();
   // Called by one thread once every thread's pending list is complete:
-  // gives them the next store entries, thread by thread (threads take
-  // consecutive particle ranges, so this is slot order), each a zero
+  // gives them store entries, thread by thread (threads take consecutive
+  // particle ranges, so this is slot order): a hole near the entry of the
+  // open slot before each, then new entries at the end; each a zero
   // history. No allocation once the store's capacity has grown.
   void open_pending(int threads);
   // Each array's name and capacity in bytes, f(name, bytes); bytes() is
@@ -179,6 +212,9 @@ void PairList::each_array(F&& f) const {
   for (const auto& t : pending) opened += b(t);
   f("pairs.thread_partners", partners);
   f("pairs.pending", opened);
+  size_t left = b(holes) + b(closed);
+  for (const auto& t : closed) left += b(t);
+  f("pairs.holes", left);
   f("pairs.cell_start", b(cell_start));
   f("pairs.cell_particles", b(cell_particles));
   f("pairs.particle_cell", b(particle_cell));

@@ -31,8 +31,7 @@ Model make_model(std::array<bool, 3> periodic, std::array<double, 3> box, double
   Model m;
   m.materials.push_back(Material{"glass", 3.0e9, 0.3, 2440.0});
   m.set_pair(0, 0,
-             make_pair_params(m.materials[0], m.materials[0], laws_of<Hertz, MindlinDeresiewicz>,
-                              0.35, 0.1, 0.0));
+             make_pair_params(m.materials[0], m.materials[0], laws_of<Hertz, MindlinDeresiewicz>, 0.35, 0.1, 0.0));
   m.domain.periodic = periodic;
   m.domain.lower = {0.0, 0.0, 0.0};
   m.domain.upper = {box[0], box[1], box[2]};
@@ -111,9 +110,9 @@ PairSet listed(const PairList& L, size_t n) {
 }
 
 struct ListCase {
-  int periodic_mask;   // bit a: axis a periodic
-  double radius_ratio; // largest / smallest radius
-  double cutoffs;      // box edge in units of the cell size 2 R_max + skin
+  int periodic_mask;    // bit a: axis a periodic
+  double radius_ratio;  // largest / smallest radius
+  double cutoffs;       // box edge in units of the cell size 2 R_max + skin
   std::string name() const {
     std::string s = "p";
     for (int a = 0; a < 3; ++a) s += (periodic_mask >> a & 1) ? "1" : "0";
@@ -180,9 +179,18 @@ TEST_P(ListMatchesBruteForce, AcrossRebuildsWithHistoryCarried) {
     const PairSet after = listed(L, p.size());
     ASSERT_EQ(after, brute_force(m, p, skin)) << "round " << round;
     for (int32_t i = 0; i < n; ++i) {
-      if (periodic[0]) { EXPECT_GE(p.x[i], 0.0); EXPECT_LT(p.x[i], box[0]); }
-      if (periodic[1]) { EXPECT_GE(p.y[i], 0.0); EXPECT_LT(p.y[i], box[1]); }
-      if (periodic[2]) { EXPECT_GE(p.z[i], 0.0); EXPECT_LT(p.z[i], box[2]); }
+      if (periodic[0]) {
+        EXPECT_GE(p.x[i], 0.0);
+        EXPECT_LT(p.x[i], box[0]);
+      }
+      if (periodic[1]) {
+        EXPECT_GE(p.y[i], 0.0);
+        EXPECT_LT(p.y[i], box[1]);
+      }
+      if (periodic[2]) {
+        EXPECT_GE(p.z[i], 0.0);
+        EXPECT_LT(p.z[i], box[2]);
+      }
     }
     for (int32_t i = 0; i < n; ++i)
       for (int64_t s = L.start[i]; s < L.start[i + 1]; ++s) {
@@ -234,6 +242,64 @@ TEST(PairList, SortByCellKeepsIdsAndListStaysExact) {
   EXPECT_EQ(listed(L, p.size()), brute_force(m, p, m.skin));
 }
 
+// The store's holes: a contact that opens takes the first hole at or after
+// the entry of the open slot before it (so the store stays near slot
+// order), else the highest hole below, else a new entry at the end; reused
+// entries are zeroed. A list whose holes are not known (a restored state)
+// derives them from the slots and gives the same entries.
+TEST(PairList, OpeningContactsTakeHolesNearTheirSlots) {
+  std::mt19937_64 rng(5);
+  const std::array<double, 3> box{2e-3, 2e-3, 2e-3};
+  const Model m = make_model({true, true, true}, box, 5e-5);
+  Particles p = random_particles(400, 1e-4, 1.5, box, rng);
+  PairList L;
+  build_pair_list(m, p, L);
+  ASSERT_GE(L.slots(), 12u);
+  L.pending.resize(2);
+  L.closed.resize(2);
+  const auto owner = [&](uint32_t slot) {
+    return static_cast<int32_t>(std::upper_bound(L.start.begin(), L.start.end(), int64_t(slot)) - L.start.begin() - 1);
+  };
+  const auto open = [&](PairList& list, std::vector<uint32_t> slots) {
+    for (size_t k = 0; k < slots.size(); ++k)  // the first half on thread 0, the rest on thread 1
+      list.pending[2 * k < slots.size() ? 0 : 1].push_back({owner(slots[k]), slots[k]});
+    list.open_pending(2);
+    for (auto& t : list.pending) t.clear();
+  };
+  open(L, {0, 1, 2, 3, 4, 5});
+  for (uint32_t s = 0; s < 6; ++s) ASSERT_EQ(L.contact[s], s + 1);
+  L.history_of(1).normal_force = 1.0;  // entry 2
+  L.history_of(4).normal_force = 4.0;  // entry 5
+  L.close_contact(4, 0);
+  L.close_contact(1, 1);
+  PairList restored = L;  // as read back from a checkpoint: its holes not yet known
+  restored.holes.clear();
+  for (auto& t : restored.closed) t.clear();
+  restored.holes_known = false;
+  for (PairList* list : {&L, &restored}) {
+    EXPECT_FALSE(list->open(1) || list->open(4));
+    open(*list, {1, 4, 6});
+    EXPECT_EQ(list->contact[1], 2u);  // back in their own entries: the first hole after slot 0's (1), slot 3's (4)
+    EXPECT_EQ(list->contact[4], 5u);
+    EXPECT_EQ(list->contact[6], 7u);  // no hole left: the end
+    EXPECT_EQ(list->history.size(), 8u);
+    EXPECT_EQ(list->history_of(1).normal_force, 0.0);  // reused entries zeroed
+    EXPECT_EQ(list->history_of(4).normal_force, 0.0);
+    list->close_contact(0, 1);  // entry 1
+    list->close_contact(2, 0);  // entry 3
+    open(*list, {8, 9});
+    EXPECT_EQ(list->contact[8], 3u);  // no hole after slot 6's entry (7): the highest below
+    EXPECT_EQ(list->contact[9], 1u);
+    EXPECT_EQ(list->history.size(), 8u);
+  }
+  EXPECT_EQ(L.contact, restored.contact);
+  // A rebuild compacts the store and forgets the holes.
+  L.close_contact(3, 0);
+  build_pair_list(m, p, L);
+  EXPECT_TRUE(L.holes.empty() && L.closed[0].empty() && L.holes_known);
+  EXPECT_EQ(L.history.size(), L.open_contacts() + 1);
+}
+
 // A gas of non-overlapping spheres with random velocities, gravity and a floor.
 State random_gas(const Model& m, int n, std::array<double, 3> box, double speed, uint64_t seed) {
   std::mt19937_64 rng(seed);
@@ -247,8 +313,8 @@ State random_gas(const Model& m, int n, std::array<double, 3> box, double speed,
     const Vec3 x{u(rng) * box[0], r + u(rng) * (box[1] - 2 * r), u(rng) * box[2]};
     bool free = true;
     for (size_t j = 0; j < p.size() && free; ++j) {
-      const double dx = image.fold(0, p.x[j] - x.x), dy = image.fold(1, p.y[j] - x.y),
-                   dz = image.fold(2, p.z[j] - x.z), reach = p.radius[j] + r;
+      const double dx = image.fold(0, p.x[j] - x.x), dy = image.fold(1, p.y[j] - x.y), dz = image.fold(2, p.z[j] - x.z),
+                   reach = p.radius[j] + r;
       free = dx * dx + dy * dy + dz * dz >= reach * reach;
     }
     if (!free) continue;
@@ -296,6 +362,45 @@ TEST(Step, NoTouchingPairMissedByTheStep) {
   EXPECT_GT(touching_checked, 100);
 }
 
+// Between rebuilds the store holds no more entries than contacts were open
+// at once (closed contacts' entries are reused), not one for every contact
+// since the last rebuild. The gas's laws hold no contact beyond touching,
+// so none closes after open_pending within a step.
+TEST(Step, StoreHoldsAsManyEntriesAsContactsOpenAtOnce) {
+  const std::array<double, 3> box{3e-3, 3e-3, 3e-3};
+  Model m = gas_model(box);
+  m.skin = 2e-4;  // few rebuilds: many contacts open and close between them
+  State s = random_gas(m, 700, box, 2.0, 3);
+  const int threads_before = omp_get_max_threads();
+  omp_set_num_threads(1);
+  prepare(m, s);
+  int64_t builds = -1, most_open = 0, reused = 0, steps_checked = 0;
+  size_t opened_since = 0;
+  for (int k = 0; k < 600; ++k) {
+    const PairList before = s.pairs;
+    advance(m, s, 1);
+    const auto open = static_cast<int64_t>(s.pairs.open_contacts());
+    if (s.pairs.builds != builds) {  // rebuilt at this step's start: the store compact, then this step's openings
+      builds = s.pairs.builds;
+      most_open = open;
+      opened_since = 0;
+      continue;
+    }
+    most_open = std::max(most_open, open);
+    ++steps_checked;
+    for (size_t sl = 0; sl < s.pairs.slots(); ++sl)
+      if (!before.open(sl) && s.pairs.open(sl)) {
+        ++opened_since;
+        reused += s.pairs.contact[sl] < before.history.size();
+      }
+    ASSERT_LE(static_cast<int64_t>(s.pairs.history.size()) - 1, most_open) << "step " << k;
+  }
+  omp_set_num_threads(threads_before);
+  EXPECT_GT(steps_checked, 300);
+  EXPECT_GT(reused, 50) << "contacts should have opened in entries that closed ones left";
+  EXPECT_GT(opened_since, 0u);
+}
+
 // Also with EPSD rolling resistance on every pair (its torques summed in
 // the gather, contact/rolling_law.hpp).
 TEST(Step, BitIdenticalOnOneAndTwoThreads) {
@@ -341,6 +446,11 @@ TEST(Step, BitIdenticalOnOneAndTwoThreads) {
     auto same = [](const std::vector<double>& u, const std::vector<double>& v) {
       return u.size() == v.size() && std::memcmp(u.data(), v.data(), u.size() * sizeof(double)) == 0;
     };
+    // The store too: the same entries (holes reused alike) and histories.
+    const PairList& L2 = results[1].pairs;
+    EXPECT_EQ(L.contact, L2.contact);
+    ASSERT_EQ(L.history.size(), L2.history.size());
+    EXPECT_EQ(std::memcmp(L.history.data(), L2.history.data(), L.history.size() * sizeof(StoreEntry)), 0);
     EXPECT_TRUE(same(a.x, b.x) && same(a.y, b.y) && same(a.z, b.z));
     EXPECT_TRUE(same(a.vx, b.vx) && same(a.vy, b.vy) && same(a.vz, b.vz));
     EXPECT_TRUE(same(a.wx, b.wx) && same(a.wy, b.wy) && same(a.wz, b.wz)) << (rolling ? "with rolling" : "");
