@@ -57,7 +57,7 @@ template <bool Rolling>
 // within a block).
 inline void close_pair_contact(PairList& L, int t, int64_t sl, int64_t q) {
   L.close_contact(static_cast<size_t>(sl), t);
-  if (q >= 0) L.between_output[q] = PairOutput{};
+  if (q >= 0) L.keep_between(q, PairOutput{});
 }
 
 // A pair contact whose laws do not run in lanes, through contact_force, its
@@ -106,10 +106,12 @@ struct PairLoop {
   int64_t block_end = 0;  // first particle after the current owner's force block
   MdBatch batch;
   // Per lane of the batch: the pair, and whether the partner shares the
-  // owner's block (its force then goes to `local`, not the store).
+  // owner's block; if not, the place its force is kept for the partner
+  // (between_output). Each lane's force is first in `local`.
   struct Ends {
     int32_t i, j;
     bool local;
+    int64_t between;
   };
   Ends ends[kLanes];
   PairOutput local[kLanes];
@@ -134,8 +136,11 @@ template <bool Rolling>
 // The batch's first `count` lanes into the sums, lane by lane (slot order).
 template <bool Rolling>
 [[gnu::always_inline]] inline void sum_batch(PairLoop& loop, int count) {
-  for (int k = 0; k < count; ++k)
-    sum_pair_contact<Rolling>(loop.p, loop.ends[k].i, loop.ends[k].j, loop.ends[k].local, *loop.batch.output[k]);
+  for (int k = 0; k < count; ++k) {
+    const PairLoop::Ends& e = loop.ends[k];
+    sum_pair_contact<Rolling>(loop.p, e.i, e.j, e.local, loop.local[k]);
+    if (!e.local) loop.L.keep_between(e.between, loop.local[k]);
+  }
 }
 
 // The contacts left in the batch, one lane at a time (the same bits), then
@@ -234,8 +239,8 @@ template <bool Rolling>
                 }
                 const NormalStep ns = NL::step(pp, geo, h);
                 const int k = batch.count;
-                loop.ends[k] = {static_cast<int32_t>(o.i), j, local};
-                PairOutput& out = local ? loop.local[k] : L.between_output[between()];
+                loop.ends[k] = {static_cast<int32_t>(o.i), j, local, between()};
+                PairOutput& out = loop.local[k];
                 if constexpr (Rolling) out.rolling = Vec3{};  // a lane without rolling adds zero
                 batch.add(pp, h, out, nrm, geo.relative_velocity, geo.effective_mass, ns);
                 if (Rolling && pp.laws.rolling != 0) batch.add_rolling(pp, geo, h);  // in the same lanes
@@ -253,7 +258,7 @@ template <bool Rolling>
             close_pair_contact(L, loop.thread, sl, between());
             return;
           }
-          if (!local) L.between_output[between()] = out;
+          if (!local) L.keep_between(between(), out);
           sum_pair_contact<Rolling>(p, static_cast<int32_t>(o.i), j, local, out);
         }
       });

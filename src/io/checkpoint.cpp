@@ -30,7 +30,7 @@ constexpr size_t vec = sizeof(std::vector<double>);
 static_assert(sizeof(Wetting) == 7 * vec, "new Wetting field: add it to visit_checkpoint_fields");
 static_assert(sizeof(Particles) == 22 * vec, "new Particles field: add it to visit_particle_fields");
 // Not saved, derived on restore (advance() rebuilds them when their sizes do
-// not match): PairList::between_output, between_start and between_position
+// not match): PairList::between_output, between_rolling, rolling, between_start and between_position
 // (the reverse index's; each step writes an open contact's output before any
 // read; zero on restore), State::wall_active and State::drum_active
 // (from the histories), State::drum_slot_next (scratch of
@@ -39,7 +39,7 @@ static_assert(sizeof(Particles) == 22 * vec, "new Particles field: add it to vis
 // scratch), force_block (chosen again by the step, sim/step.cpp), and holes,
 // closed and holes_known (the store's holes: derived from the slots by the
 // first open_pending, state/pair_list.hpp).
-static_assert(sizeof(PairList) == 24 * vec + 24, "new PairList field: add it to visit_checkpoint_fields");
+static_assert(sizeof(PairList) == 25 * vec + 32, "new PairList field: add it to visit_checkpoint_fields");
 static_assert(sizeof(State) == sizeof(Particles) + sizeof(PairList) + sizeof(Wetting) + 8 * vec + 8 + sizeof(RunProgress) + sizeof(RunTag) + 16 + 8 +
                                    sizeof(PhaseTimes),
               "new State field: add it to visit_checkpoint_fields");

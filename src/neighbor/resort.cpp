@@ -153,7 +153,7 @@ void permute_pair_list(PairList& L, const std::vector<int32_t>& order, const std
   for (int64_t a = 0; a < n; ++a)
     for (int64_t k = L.start[a]; k < L.start[a + 1]; ++k) {
       const int64_t q = L.between_index(a, k);
-      if (q >= 0) L.between_output[q] = output[by_slot[k]];
+      if (q >= 0) L.keep_between(q, output[by_slot[k]]);
     }
 }
 

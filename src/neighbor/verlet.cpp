@@ -185,10 +185,13 @@ void build_reverse_index(PairList& L, size_t n) {
   resize_with_margin(L.reverse_slot, between);
   resize_with_margin(L.between_position, between);
   resize_with_margin(L.between_output, between);
+  resize_with_margin(L.between_rolling, L.rolling ? between : 0);
   trim_capacity(L.reverse_slot, between);
   trim_capacity(L.between_position, between);
   trim_capacity(L.between_output, between);
-  std::fill(L.between_output.begin(), L.between_output.end(), PairOutput{});
+  trim_capacity(L.between_rolling, L.between_rolling.size());
+  std::fill(L.between_output.begin(), L.between_output.end(), PairForce{});
+  std::fill(L.between_rolling.begin(), L.between_rolling.end(), Vec3{});
   std::vector<uint32_t>& cursor = L.cursor;
   cursor.assign(L.reverse_start.begin(), L.reverse_start.end() - 1);
   uint32_t k = 0;
@@ -418,6 +421,7 @@ void build_pair_list(const Model& model, Particles& p, PairList& L) {
     L.history.assign(1, StoreEntry{});
   }
   L.clear_holes();  // the store is compact
+  L.rolling = has_rolling(model);
   build_reverse_index(L, static_cast<size_t>(n));
 
   L.x0 = p.x;

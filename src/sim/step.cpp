@@ -77,14 +77,14 @@ DrumLoad wall_bead_load(const Drum& d, const Particles& p, const PairList& L, in
     load.axial_torque -= dx * force.y - dy * force.x + moment_z;
   };
   for (int64_t sl = L.start[i]; sl < L.start[i + 1]; ++sl) {  // i first: the partner gets -force
-    const PairOutput& o = L.output_of(i, sl);                 // zero for a pair apart
+    const PairOutput o = L.output_of(i, sl);                  // zero for a pair apart
     const int64_t j = L.partner[sl];
     on_partner(j, -1.0 * o.force, p.radius[j] * o.moment.z - o.rolling.z);
   }
   for (int64_t q = L.reverse_start[i]; q < L.reverse_start[i + 1]; ++q) {
     const int64_t sl = L.reverse_slot[q];
     if (!L.open(sl)) continue;
-    const PairOutput& o = L.between_output[q];
+    const PairOutput o = L.between_at(q);
     const auto it = std::upper_bound(L.start.begin(), L.start.end(), sl);  // the slot's owner
     const int64_t j = it - L.start.begin() - 1;
     on_partner(j, o.force, p.radius[j] * o.moment.z + o.rolling.z);
@@ -193,8 +193,9 @@ StepScene step_scene(const Model& model, State& s) {
     s.pair_list_stale = true;  // never built for these particles
     L.force_block = block;
   } else if (L.history.empty() || L.reverse_start.size() != p.size() + 1 || L.between_start.size() != p.size() + 1 ||
-             L.force_block != block) {
+             L.force_block != block || L.rolling != k.rolling) {
     L.force_block = block;
+    L.rolling = k.rolling;
     refresh_pair_index(L, p.size());  // a list restored without its derived arrays, or other blocks
   }
   if (s.wall_active.size() != s.wall_history.size() || s.drum_active.size() != s.drum_history.size())
@@ -277,7 +278,11 @@ void gather(const StepScene& k, int64_t lo, int64_t hi) {
     if (q0 == q1) continue;
     Vec3 f = p.force(i), t = p.torque(i);
     const double r = p.radius[i];
-    for (int64_t q = q0; q < q1; ++q) add_to_partner<Rolling>(f, t, r, L.between_output[q]);  // zero while apart
+    for (int64_t q = q0; q < q1; ++q) {  // zero while apart
+      const PairOutput o{L.between_output[q].force, L.between_output[q].moment,
+                         Rolling ? L.between_rolling[q] : Vec3{}};
+      add_to_partner<Rolling>(f, t, r, o);
+    }
     p.set_force_torque(i, f, t);
   }
 }

@@ -45,7 +45,8 @@ void PairList::clear_holes() {
 void PairList::close_all() {
   std::fill(contact.begin(), contact.end(), 0u);
   history.assign(1, StoreEntry{});
-  std::fill(between_output.begin(), between_output.end(), PairOutput{});
+  std::fill(between_output.begin(), between_output.end(), PairForce{});
+  std::fill(between_rolling.begin(), between_rolling.end(), Vec3{});
   clear_holes();
 }
 

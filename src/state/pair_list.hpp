@@ -60,9 +60,17 @@ struct PairOutput {
   Vec3 rolling;  // rolling resistance torque on particle i (the partner gets -rolling), N m
 };
 
+// What a contact between blocks leaves for its partner (48 B): force and
+// moment; the rolling torque apart (PairList::between_rolling), kept only
+// where some pair of the model resists rolling.
+struct PairForce {
+  Vec3 force;  // as PairOutput
+  Vec3 moment;
+};
+
 // Layout, per slot: partner 4 B and contact 4 B (read for every slot every
 // step); per slot between blocks, its reverse_slot and between_position 4 B
-// each and its output 72 B; a rebuild writes the new list over the old one.
+// each and its output 48 B (72 B where a pair resists rolling); a rebuild writes the new list over the old one.
 // Per open contact: its history (128 B) in the store, and at a rebuild 8 B
 // of carried index plus 4 B of the store's move. A pair that is listed but
 // not touching costs the step its partner index, its contact index and the
@@ -89,7 +97,9 @@ struct PairList {
   std::vector<StoreEntry> history;         // the store: entry 0 empty, then the open contacts (and holes)
   std::vector<int64_t> reverse_start;      // size N+1
   std::vector<int32_t> reverse_slot;       // the slots between blocks, by partner
-  std::vector<PairOutput> between_output;  // this step's force of each, in reverse-index order
+  std::vector<PairForce> between_output;   // this step's force of each, in reverse-index order
+  std::vector<Vec3> between_rolling;       // and its rolling torque (N m), where `rolling`; else empty
+  bool rolling = false;                    // some pair of the model resists rolling (set with the reverse index)
   std::vector<uint32_t> between_start;     // size N+1: owner i's slots between blocks are numbered from here
   std::vector<uint32_t> between_position;  // the q of each slot between blocks, in slot order
   int64_t force_block =
@@ -154,10 +164,17 @@ struct PairList {
   // This step's force of the contact in owner i's slot sl: zero for a pair
   // apart; kept only for a slot between blocks (blocks of one particle keep
   // every slot's: sim/step.hpp, force_block_for).
-  const PairOutput& output_of(int64_t i, int64_t sl) const {
-    static const PairOutput none{};
+  PairOutput output_of(int64_t i, int64_t sl) const {
     const int64_t q = between_index(i, sl);
-    return q >= 0 ? between_output[q] : none;
+    return q >= 0 ? between_at(q) : PairOutput{};
+  }
+  // The output kept at place q of between_output, and keeping one there.
+  PairOutput between_at(int64_t q) const {
+    return {between_output[q].force, between_output[q].moment, rolling ? between_rolling[q] : Vec3{}};
+  }
+  void keep_between(int64_t q, const PairOutput& o) {
+    between_output[q] = {o.force, o.moment};
+    if (rolling) between_rolling[q] = o.rolling;
   }
   // Open contacts (slots that name a store entry).
   size_t open_contacts() const;
@@ -198,7 +215,7 @@ void PairList::each_array(F&& f) const {
   f("pairs.history", b(history));
   f("pairs.reverse_start", b(reverse_start));
   f("pairs.reverse_slot", b(reverse_slot));
-  f("pairs.between_output", b(between_output));
+  f("pairs.between_output", b(between_output) + b(between_rolling));
   f("pairs.between_start", b(between_start));
   f("pairs.between_position", b(between_position));
   f("pairs.x0 y0 z0", b(x0) + b(y0) + b(z0));

@@ -434,7 +434,7 @@ TEST(Step, BitIdenticalOnOneAndTwoThreads) {
     const PairList& L = results[0].pairs;
     int64_t open = 0;
     for (int64_t q = 0; q < L.reverse_start.back(); ++q) {
-      const PairOutput& o = L.between_output[q];
+      const PairOutput o = L.between_at(q);
       if (L.open(L.reverse_slot[q]))
         ++open;
       else

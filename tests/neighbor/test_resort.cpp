@@ -93,7 +93,12 @@ void expect_same_state_by_id(const State& a, const State& b) {
       EXPECT_TRUE(same_bytes(turned ? mirrored(L.history_of(sl)) : L.history_of(sl), M.history_of(t)));
       const int32_t owner = std::min(u, v);  // kept outputs follow (all of them with blocks of one)
       if (L.between_index(static_cast<int64_t>(i), sl) >= 0 && M.between_index(owner, t) >= 0) {
-        EXPECT_TRUE(same_bytes(turned ? mirrored(L.output_of(i, sl)) : L.output_of(i, sl), M.output_of(owner, t)));
+        const PairOutput o = turned ? mirrored(L.output_of(i, sl)) : L.output_of(i, sl), m = M.output_of(owner, t);
+        EXPECT_TRUE(same_bytes(o.force, m.force) && same_bytes(o.moment, m.moment));
+        EXPECT_EQ(L.rolling, M.rolling);
+        if (L.rolling) {
+          EXPECT_TRUE(same_bytes(o.rolling, m.rolling));  // kept only where a pair resists rolling
+        }
       }
     }
   EXPECT_EQ(open, static_cast<int64_t>(M.open_contacts()));
