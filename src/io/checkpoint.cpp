@@ -38,8 +38,8 @@ static_assert(sizeof(Particles) == 22 * vec, "new Particles field: add it to vis
 // carry, moved_to, cursor, thread_open (build scratch), pending (step
 // scratch), force_block (chosen again by the step, sim/step.cpp), and holes,
 // closed and holes_known (the store's holes: derived from the slots by the
-// first open_pending, state/pair_list.hpp).
-static_assert(sizeof(PairList) == 25 * vec + 32, "new PairList field: add it to visit_checkpoint_fields");
+// first open_pending, state/pair_list.hpp), reference_error (from x0 y0 z0).
+static_assert(sizeof(PairList) == 25 * vec + 40, "new PairList field: add it to visit_checkpoint_fields");
 static_assert(sizeof(State) == sizeof(Particles) + sizeof(PairList) + sizeof(Wetting) + 8 * vec + 8 + sizeof(RunProgress) + sizeof(RunTag) + 16 + 8 +
                                    sizeof(PhaseTimes),
               "new State field: add it to visit_checkpoint_fields");

@@ -1,7 +1,8 @@
 // Checkpoints: the explicit list of state fields needed to continue a run
 // bit for bit, in a raw little-endian binary file.
 //
-// Format version 9 (8 before the store's entries took two whole cache lines,
+// Format version 10 (9 before the build positions x0 y0 z0 were floats;
+// 8 before the store's entries took two whole cache lines,
 // 128 B: state/pair_list.hpp, StoreEntry; 7 before drum_load only for the particles near the drum,
 // one a drum slot; 6 before the store of open contacts: a contact index
 // per slot, histories only for open contacts, outputs not saved; 5 before
@@ -15,7 +16,7 @@
 //   (RunProgress); Particles x y z vx vy vz wx wy wz fx fy fz tx ty tz radius mass inv_mass inv_inertia
 //   wet_surface_energy material id; PairList builds start partner contact (u32 per slot: 0 apart, else its entry in
 //   history), history (the store, 128 B entries: entry 0 the empty contact, then the open contacts and the holes,
-//   entries closed since the last build and not reused), x0 y0 z0; wall_history, drum_slot, drum_history (3, or 6 with
+//   entries closed since the last build and not reused), x0 y0 z0 (float); wall_history, drum_slot, drum_history (3, or 6 with
 //   a prism or lifters, per particle near the drum, sim/drum_slots.hpp), drum_load (one per drum slot); wetting
 //   (spray_time dry_time zone_energy spray inside residence passes), bonds.
 // The pair list's reverse index and the outputs (each open contact's is
@@ -30,7 +31,7 @@
 
 namespace drumdem {
 
-inline constexpr uint32_t checkpoint_version = 9;
+inline constexpr uint32_t checkpoint_version = 10;
 
 // Write to "<path>.tmp", fsync, rename over path. Throws Error naming the file.
 void write_checkpoint(const std::filesystem::path& path, const State& state);

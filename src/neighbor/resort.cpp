@@ -141,9 +141,9 @@ void permute_pair_list(PairList& L, const std::vector<int32_t>& order, const std
     L.contact[k] = entry[by_slot[k]];
   }
   std::swap(L.start, start);
-  auto follow = [&](std::vector<double>& v) {
+  auto follow = [&](std::vector<float>& v) {
     if (v.size() != static_cast<size_t>(n)) return;
-    std::vector<double> old = v;
+    std::vector<float> old = v;
     for (int64_t k = 0; k < n; ++k) v[k] = old[order[k]];
   };
   follow(L.x0);

@@ -290,6 +290,7 @@ void sort_particles_by_cell(const Model& model, Particles& p) {
 
 void refresh_pair_index(PairList& L, size_t n) {
   build_reverse_index(L, n);
+  L.set_reference_error();
   if (L.history.empty()) L.close_all();
 }
 
@@ -424,9 +425,10 @@ void build_pair_list(const Model& model, Particles& p, PairList& L) {
   L.rolling = has_rolling(model);
   build_reverse_index(L, static_cast<size_t>(n));
 
-  L.x0 = p.x;
-  L.y0 = p.y;
-  L.z0 = p.z;
+  L.x0.assign(p.x.begin(), p.x.end());
+  L.y0.assign(p.y.begin(), p.y.end());
+  L.z0.assign(p.z.begin(), p.z.end());
+  L.set_reference_error();
   ++L.builds;
 }
 

@@ -158,9 +158,9 @@ struct StepScene {
   size_t n_walls;
   const Drum* drum;  // null without a drum
   int64_t drum_slot_count;
-  bool rolling;        // some pair resists rolling: without, the sums have no rolling code
-  bool layer;          // the drum has a wall layer of fixed beads (boundary/wall_layer.hpp)
-  double stale_limit;  // (skin/2)^2: a larger squared move since the build makes the list stale, m^2
+  bool rolling;      // some pair resists rolling: without, the sums have no rolling code
+  bool layer;        // the drum has a wall layer of fixed beads (boundary/wall_layer.hpp)
+  double half_skin;  // skin/2, m: a larger move since the build makes the list stale
 };
 
 // The scene of an advance() call, with the state's derived arrays made to fit
@@ -186,7 +186,7 @@ StepScene step_scene(const Model& model, State& s) {
       drum ? drum_slots(*drum) : 0,
       has_rolling(model),
       drum && drum->wall_layer.size() > 0,
-      0.25 * model.skin * model.skin};
+      0.5 * model.skin};
   if (k.layer) place_wall_layer(model, s.drum_angle, s.time, p);  // the beads as this stage's drum moves them
   const int64_t block = force_block_for(model, s);
   if (L.start.size() != p.size() + 1) {
@@ -374,7 +374,9 @@ void advance_clock(const StepScene& k, const StepCoefficients& c, double max_mov
   s.time += k.dt;
   if (k.layer) max_move2 = std::max(max_move2, move_wall_layer(k.model, s));
   ++s.step;
-  s.pair_list_stale = max_move2 > k.stale_limit;
+  // Measured from the float build positions: their rounding off the limit.
+  const double limit = k.half_skin - s.pairs.reference_error;
+  s.pair_list_stale = limit <= 0.0 || max_move2 > limit * limit;
 }
 
 // Check: stop before anything is written if a particle's update went bad

@@ -1,6 +1,7 @@
 #include "state/pair_list.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <utility>
 
 namespace drumdem {
@@ -116,6 +117,13 @@ void PairList::open_pending(int threads) {
     }
   while (next < count) holes[kept++] = holes[next++];
   holes.resize(kept);
+}
+
+void PairList::set_reference_error() {
+  double largest = 0.0;
+  for (size_t i = 0; i < x0.size(); ++i)
+    largest = std::max(largest, std::sqrt(double(x0[i]) * x0[i] + double(y0[i]) * y0[i] + double(z0[i]) * z0[i]));
+  reference_error = std::ldexp(largest, -24) + 1e-40;
 }
 
 size_t PairList::bytes() const {

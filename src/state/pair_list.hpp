@@ -104,7 +104,15 @@ struct PairList {
   std::vector<uint32_t> between_position;  // the q of each slot between blocks, in slot order
   int64_t force_block =
       0;  // particles per force block the reverse index is built for (0: not yet chosen, force_block_size)
-  std::vector<double> x0, y0, z0;  // positions at the last build, m
+  // Positions at the last build, m, rounded to float (4 B each): the list
+  // is stale once a particle is more than skin/2 - reference_error from
+  // them, which bounds its distance from the true build position by skin/2.
+  std::vector<float> x0, y0, z0;
+  double reference_error = 0.0;  // m: bound on |(x0, y0, z0) - build position|, set with the reverse index
+  // That bound for the current x0, y0, z0: float rounding to nearest moves
+  // a value by at most 2^-24 of it (and a value rounded to zero by less
+  // than 2^-149).
+  void set_reference_error();
   int64_t builds = 0;
 
   // Scratch kept between rebuilds so a rebuild does not allocate once warm.

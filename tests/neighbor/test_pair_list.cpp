@@ -300,6 +300,28 @@ TEST(PairList, OpeningContactsTakeHolesNearTheirSlots) {
   EXPECT_EQ(L.history.size(), L.open_contacts() + 1);
 }
 
+// The build positions are floats: each within reference_error of the
+// position it rounds (3D), and that bound small beside any skin, here for
+// coordinates up to 2 m (a long drum of a few million spheres).
+TEST(PairList, FloatBuildPositionsAreWithinTheirBound) {
+  std::mt19937_64 rng(17);
+  const std::array<double, 3> box{2.0, 0.02, 0.02};
+  const Model m = make_model({false, false, false}, box, 2e-5);
+  Particles p = random_particles(3000, 1e-3, 1.5, box, rng);
+  p.x[0] = -1.75;  // negative, and a value rounded to zero
+  p.y[1] = 1e-50;
+  PairList L;
+  build_pair_list(m, p, L);
+  ASSERT_EQ(L.x0.size(), p.size());
+  double worst = 0.0;
+  for (size_t i = 0; i < p.size(); ++i)
+    worst = std::max(worst, std::hypot(L.x0[i] - p.x[i], L.y0[i] - p.y[i], L.z0[i] - p.z[i]));
+  EXPECT_GT(worst, 0.0);
+  EXPECT_LE(worst, L.reference_error);
+  EXPECT_LT(L.reference_error, 2.5e-7);  // 2^-24 of 2 m and a little
+  EXPECT_GT(L.reference_error, 0.5 * worst);
+}
+
 // A gas of non-overlapping spheres with random velocities, gravity and a floor.
 State random_gas(const Model& m, int n, std::array<double, 3> box, double speed, uint64_t seed) {
   std::mt19937_64 rng(seed);
@@ -399,6 +421,39 @@ TEST(Step, StoreHoldsAsManyEntriesAsContactsOpenAtOnce) {
   EXPECT_GT(steps_checked, 300);
   EXPECT_GT(reused, 50) << "contacts should have opened in entries that closed ones left";
   EXPECT_GT(opened_since, 0u);
+}
+
+// The list goes stale by the time a particle is skin/2 from its (exact)
+// build position, measured from the float one, and not well before.
+TEST(Step, ListStaleOnceAParticleMovedHalfTheSkin) {
+  const std::array<double, 3> box{3e-3, 3e-3, 3e-3};
+  Model m = gas_model(box);
+  m.gravity = {0, 0, 0};
+  m.walls.clear();
+  State s;
+  s.particles.add({1.2345678e-3, 1.5e-3, 1.5e-3}, {3.0, 0.0, 0.0}, {}, 1e-4, 2440.0, 0);
+  s.particles.add({1.2345678e-3, 1.5e-3, 0.4e-3}, {0.0, 0.0, 0.0}, {}, 1e-4, 2440.0, 0);
+  prepare(m, s);
+  const double half = 0.5 * m.skin;
+  int64_t builds = -1, stale_steps = 0;
+  double built_at = 0.0;
+  for (int k = 0; k < 400; ++k) {
+    const double x_before = s.particles.x[0];
+    advance(m, s, 1);
+    if (s.pairs.builds != builds) {  // built at this step's start, from the position before it
+      builds = s.pairs.builds;
+      built_at = x_before;
+    }
+    const double moved = std::abs(s.particles.x[0] - built_at);
+    if (moved > half) {
+      EXPECT_TRUE(s.pair_list_stale) << "step " << k;
+    }
+    if (moved < half - 2.0 * s.pairs.reference_error) {
+      EXPECT_FALSE(s.pair_list_stale) << "step " << k;
+    }
+    stale_steps += s.pair_list_stale;
+  }
+  EXPECT_GT(stale_steps, 3);
 }
 
 // Also with EPSD rolling resistance on every pair (its torques summed in
