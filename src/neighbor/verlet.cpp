@@ -316,8 +316,8 @@ void build_pair_list(const Model& model, Particles& p, PairList& L) {
 
   // The new list is written over the old one: its open contacts are in
   // L.carry now, and nothing else of it is read again.
-  const auto listed =
-      static_cast<int64_t>(L.partner.size());  // the old list's slots: each thread's share sizes its buffer
+  // The old list's slots: each thread's share of them sizes its buffer.
+  const auto listed = static_cast<int64_t>(L.partner.size());
   std::vector<int64_t>& next_start = L.start;
   next_start.assign(n + 1, 0);
   if (L.thread_partners.size() < 2 * static_cast<size_t>(omp_get_max_threads()))

@@ -73,10 +73,9 @@ uint32_t entry_near(const std::vector<uint32_t>& contact, size_t sl) {
 
 void PairList::open_pending(int threads) {
   if (history.empty()) close_all();
-  if (!holes_known) {
+  if (!holes_known) {  // a restored list: the slots say which entries are holes, this step's closed ones too
+    clear_holes();
     derive_holes(contact, history.size(), holes);
-    for (auto& t : closed) t.clear();
-    holes_known = true;
   }
   // This step's holes join the list (each thread's in its own order: sorted here).
   const auto old_holes = static_cast<std::ptrdiff_t>(holes.size());

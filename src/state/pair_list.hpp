@@ -70,19 +70,19 @@ struct PairForce {
 
 // Layout, per slot: partner 4 B and contact 4 B (read for every slot every
 // step); per slot between blocks, its reverse_slot and between_position 4 B
-// each and its output 48 B (72 B where a pair resists rolling); a rebuild writes the new list over the old one.
-// Per open contact: its history (128 B) in the store, and at a rebuild 8 B
+// each and its output 48 B (72 B where a pair resists rolling); a rebuild
+// writes the new list over the old one. Per open contact: its history (128 B) in the store, and at a rebuild 8 B
 // of carried index plus 4 B of the store's move. A pair that is listed but
 // not touching costs the step its partner index, its contact index and the
 // partner's position and radius.
 //
 // The store: history[k] for k = contact[slot] > 0. Entry 0 is the empty
 // contact (zero history) that every closed slot names. A rebuild puts the
-// open contacts in slot order, entries 1..m; a contact that
-// closes leaves its entry unnamed (a hole); one that opens between rebuilds
-// gets a hole near its slot's neighbours, or the next entry at the end, at the end of the
-// step's pair loop (open_pending: in slot order, the same entries for any
-// thread count). Indices are 32-bit: up to 2^31 slots and open contacts, some
+// open contacts in slot order, entries 1..m; a contact that closes leaves
+// its entry unnamed (a hole); one that opens between rebuilds gets a hole
+// near its slot's neighbours, or the next entry at the end, at the end of
+// the step's pair loop (open_pending: in slot order, the same entries for
+// any thread count). Indices are 32-bit: up to 2^31 slots and open contacts, some
 // 4e8 particles.
 //
 // between_output[q] is this step's force of the slot reverse_slot[q] while
@@ -102,8 +102,9 @@ struct PairList {
   bool rolling = false;                    // some pair of the model resists rolling (set with the reverse index)
   std::vector<uint32_t> between_start;     // size N+1: owner i's slots between blocks are numbered from here
   std::vector<uint32_t> between_position;  // the q of each slot between blocks, in slot order
-  int64_t force_block =
-      0;  // particles per force block the reverse index is built for (0: not yet chosen, force_block_size)
+  // Particles per force block the reverse index is built for (0: not yet
+  // chosen, force_block_size).
+  int64_t force_block = 0;
   // Positions at the last build, m, rounded to float (4 B each): the list
   // is stale once a particle is more than skin/2 - reference_error from
   // them, which bounds its distance from the true build position by skin/2.
