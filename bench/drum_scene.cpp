@@ -235,6 +235,7 @@ BedBenchResult time_turning_drum(SettledDrum& d, const DrumBenchOptions& o) {
   r.steps = o.steps;
   r.particle_steps_per_second = double(n) * double(o.steps) / r.seconds;
   r.bytes_per_particle = double(s.bytes()) / double(n);
+  r.rebuild_per_particle = double(s.pairs.rebuild_workspace) / double(n);
   if (std::getenv("DRUMDEM_BENCH_VERBOSE")) {  // the arrays behind bytes_per_particle, on stderr
     s.each_array([&](const char* name, size_t bytes) {
       if (bytes > 0) fmt::print(stderr, "memory: {:<22} {:8.1f} B/particle\n", name, double(bytes) / double(n));

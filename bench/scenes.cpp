@@ -526,6 +526,7 @@ BedBenchResult run_bed_benchmark(int n, int threads, int steps) {
   r.rebuilds = s.pairs.builds - builds;
   r.particle_steps_per_second = r.seconds > 0.0 ? static_cast<double>(n) * steps / r.seconds : 0.0;
   r.bytes_per_particle = static_cast<double>(s.bytes()) / n;
+  r.rebuild_per_particle = static_cast<double>(s.pairs.rebuild_workspace) / n;
   r.peak_rss_per_particle = peak_rss_bytes() / n;
   r.contacts_per_particle = count_contacts(scene.model, s).per_particle(n);
   r.slots_per_particle = static_cast<double>(s.pairs.slots()) / n;

@@ -20,30 +20,30 @@
 namespace drumdem {
 
 struct BedSceneOptions {
-  uint64_t seed = 1;               // placement and size shuffle
-  double depth = 8.0e-3;           // target settled bed depth, m (sets the x length)
-  double z_length = 2.5e-3;        // periodic slice thickness, m
-  double damping_ratio = 0.1;      // contact dashpot fraction of critical, -
-  double skin_fraction = 0.05;     // Verlet skin of the returned model / mean diameter, -
-  bool use_cache = true;           // read/write the settled state under cache_dir
-  std::string cache_dir;           // empty: the build tree's scene-cache folder
-  bool verbose = false;            // print settling progress to stderr
+  uint64_t seed = 1;            // placement and size shuffle
+  double depth = 8.0e-3;        // target settled bed depth, m (sets the x length)
+  double z_length = 2.5e-3;     // periodic slice thickness, m
+  double damping_ratio = 0.1;   // contact dashpot fraction of critical, -
+  double skin_fraction = 0.05;  // Verlet skin of the returned model / mean diameter, -
+  bool use_cache = true;        // read/write the settled state under cache_dir
+  std::string cache_dir;        // empty: the build tree's scene-cache folder
+  bool verbose = false;         // print settling progress to stderr
 };
 
 struct BedSceneInfo {
   bool from_cache = false;
-  double prepare_seconds = 0.0;    // wall-clock to settle or load, s
-  int64_t settle_steps = 0;        // steps taken to settle (0 when loaded)
-  double box_x = 0.0, box_z = 0.0; // periodic lengths, m
-  double bed_depth = 0.0;          // height of the highest particle top above the floor, m
-  double max_speed = 0.0;          // largest particle speed at the end, m/s
+  double prepare_seconds = 0.0;        // wall-clock to settle or load, s
+  int64_t settle_steps = 0;            // steps taken to settle (0 when loaded)
+  double box_x = 0.0, box_z = 0.0;     // periodic lengths, m
+  double bed_depth = 0.0;              // height of the highest particle top above the floor, m
+  double max_speed = 0.0;              // largest particle speed at the end, m/s
   double contacts_per_particle = 0.0;  // (2 touching pairs + wall contacts) / N
-  std::string cache_file;          // path used (empty when caching is off)
+  std::string cache_file;              // path used (empty when caching is off)
 };
 
 struct BedScene {
-  Model model;   // final model: normal gravity, no global damping
-  State state;   // settled and prepared: advance(model, state, k) may be called at once
+  Model model;  // final model: normal gravity, no global damping
+  State state;  // settled and prepared: advance(model, state, k) may be called at once
   BedSceneInfo info;
 };
 
@@ -68,15 +68,16 @@ struct BedBenchResult {
   double particle_steps_per_second = 0.0;  // n * steps / seconds
   double bytes_per_particle = 0.0;         // state.bytes() / n: the arrays' own bytes, B
   double peak_rss_per_particle = 0.0;      // peak resident memory of the process / n, B
+  double rebuild_per_particle = 0.0;       // the last list rebuild's workspace / n, B: held only while it runs
   double contacts_per_particle = 0.0;      // (2 touching pairs + wall contacts) / n
   double slots_per_particle = 0.0;         // Verlet half-list slots / n
   int64_t rebuilds = 0;                    // pair-list builds during the timed steps
   // Per-phase wall-clock of the timed steps (state.timing), s.
   double neighbours_seconds = 0.0, contacts_seconds = 0.0, walls_seconds = 0.0, integration_seconds = 0.0;
-  double scene_seconds = 0.0;              // time to build or load the scene, s
+  double scene_seconds = 0.0;  // time to build or load the scene, s
   bool scene_from_cache = false;
-  std::string basis;                       // how the timed state was prepared
-  int64_t spin_steps = 0;                  // untimed steps before the timed ones
+  std::string basis;       // how the timed state was prepared
+  int64_t spin_steps = 0;  // untimed steps before the timed ones
 };
 
 // Peak resident memory of this process so far, B (getrusage).

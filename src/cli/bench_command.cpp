@@ -21,22 +21,24 @@ void print_result(const BedBenchResult& r, const std::string& name, bool json) {
     fmt::print(
         "{{\"case\": \"{}\", \"particles\": {}, \"threads\": {}, \"steps\": {}, \"spin_steps\": {}, "
         "\"seconds\": {:.6g}, \"particle_steps_per_second\": {:.6g}, \"bytes_per_particle\": {:.6g}, "
-        "\"peak_rss_bytes_per_particle\": {:.6g}, "
+        "\"rebuild_bytes_per_particle\": {:.6g}, \"peak_rss_bytes_per_particle\": {:.6g}, "
         "\"contacts_per_particle\": {:.6g}, \"verlet_slots_per_particle\": {:.6g}, \"rebuilds\": {}, "
         "\"seconds_per_rebuild\": {:.6g}, "
         "\"phase_seconds\": {{\"neighbours\": {:.6g}, \"contacts\": {:.6g}, \"walls\": {:.6g}, "
         "\"integration\": {:.6g}}}}}\n",
         name, r.n, r.threads, r.steps, r.spin_steps, r.seconds, r.particle_steps_per_second, r.bytes_per_particle,
-        r.peak_rss_per_particle, r.contacts_per_particle, r.slots_per_particle, r.rebuilds, per_rebuild,
-        r.neighbours_seconds, r.contacts_seconds, r.walls_seconds, r.integration_seconds);
+        r.rebuild_per_particle, r.peak_rss_per_particle, r.contacts_per_particle, r.slots_per_particle, r.rebuilds,
+        per_rebuild, r.neighbours_seconds, r.contacts_seconds, r.walls_seconds, r.integration_seconds);
     return;
   }
   fmt::print(
       "{} | {} particles | {} thread(s) | {:.3g} particle-steps/s | {:.2f} contacts/particle"
       " | {} rebuilds in {} steps, {:.3g} s each\n",
       name, r.n, r.threads, r.particle_steps_per_second, r.contacts_per_particle, r.rebuilds, r.steps, per_rebuild);
-  fmt::print("    memory: arrays {:.0f} B/particle, peak resident {:.0f} B/particle\n", r.bytes_per_particle,
-             r.peak_rss_per_particle);
+  fmt::print(
+      "    memory: arrays {:.0f} B/particle (a list rebuild adds {:.0f} while it runs), peak resident {:.0f} "
+      "B/particle\n",
+      r.bytes_per_particle, r.rebuild_per_particle, r.peak_rss_per_particle);
   fmt::print("    phases: neighbours {:.1f}%  contacts {:.1f}%  walls {:.1f}%  integration {:.1f}%\n",
              share(r.neighbours_seconds), share(r.contacts_seconds), share(r.walls_seconds),
              share(r.integration_seconds));

@@ -33,14 +33,12 @@ static_assert(sizeof(Particles) == 22 * vec, "new Particles field: add it to vis
 // not match): PairList::between_output, between_rolling, rolling, between_start and between_position
 // (the reverse index's; each step writes an open contact's output before any
 // read; zero on restore), State::wall_active and State::drum_active
-// (from the histories), State::drum_slot_next (scratch of
-// sim/drum_slots.cpp), PairList::thread_partners, carry_start,
-// carry, moved_to, cursor, thread_open (build scratch), pending (step
+// (from the histories), PairList::rebuild_workspace (a diagnostic), pending (step
 // scratch), force_block (chosen again by the step, sim/step.cpp), and holes,
 // closed and holes_known (the store's holes: derived from the slots by the
 // first open_pending, state/pair_list.hpp), reference_error (from x0 y0 z0).
-static_assert(sizeof(PairList) == 25 * vec + 40, "new PairList field: add it to visit_checkpoint_fields");
-static_assert(sizeof(State) == sizeof(Particles) + sizeof(PairList) + sizeof(Wetting) + 8 * vec + 8 + sizeof(RunProgress) + sizeof(RunTag) + 16 + 8 +
+static_assert(sizeof(PairList) == 16 * vec + 48, "new PairList field: add it to visit_checkpoint_fields");
+static_assert(sizeof(State) == sizeof(Particles) + sizeof(PairList) + sizeof(Wetting) + 7 * vec + 8 + sizeof(RunProgress) + sizeof(RunTag) + 16 + 8 +
                                    sizeof(PhaseTimes),
               "new State field: add it to visit_checkpoint_fields");
 

@@ -118,20 +118,49 @@ int stencil_ranges(const CellGrid& g, const std::array<bool, 3>& periodic, int i
   return n;
 }
 
-void bin_particles(const CellGrid& g, const Particles& p, PairList& L) {
+// A rebuild's workspace: made by each rebuild and freed after it, so that
+// between rebuilds the list holds only what the step reads (a rebuild every
+// tens to hundreds of steps; allocating its workspace, about 40 B a
+// particle, costs it about 1 %).
+struct Workspace {
+  std::vector<int64_t> cell_start;  // the grid's cells: particles of cell c are cell_particles[cell_start[c] ..]
+  std::vector<int32_t> cell_particles;
+  std::vector<int32_t> particle_cell;
+  // The old list's open contacts, by particle i in carry[carry_start[i] ..
+  // carry_start[i+1]), sorted by partner: partner and store entry.
+  struct Carried {
+    int32_t partner;
+    uint32_t contact;
+  };
+  std::vector<uint32_t> carry_start;  // 32-bit, as the slots
+  std::vector<Carried> carry;
+  std::vector<uint32_t> moved_to;    // the new entry of each old store entry (0: not carried)
+  std::vector<int64_t> thread_open;  // open contacts each thread carried (their first new entry)
+  // Per OpenMP thread t: [2t] the partners it found, [2t+1] its candidate buffer.
+  std::vector<std::vector<int32_t>> thread_partners;
+
+  size_t bytes() const {
+    size_t b = capacity_bytes(cell_start) + capacity_bytes(cell_particles) + capacity_bytes(particle_cell) +
+               capacity_bytes(carry_start) + capacity_bytes(carry) + capacity_bytes(moved_to) +
+               capacity_bytes(thread_open) + capacity_bytes(thread_partners);
+    for (const auto& t : thread_partners) b += capacity_bytes(t);
+    return b;
+  }
+};
+
+void bin_particles(const CellGrid& g, const Particles& p, Workspace& w) {
   const size_t n = p.size();
-  L.particle_cell.resize(n);
-  L.cell_start.assign(g.cells() + 1, 0);
+  w.particle_cell.resize(n);
+  w.cell_start.assign(g.cells() + 1, 0);
   for (size_t i = 0; i < n; ++i) {
     const int64_t c = g.index(g.coord(0, p.x[i]), g.coord(1, p.y[i]), g.coord(2, p.z[i]));
-    L.particle_cell[i] = static_cast<int32_t>(c);
-    ++L.cell_start[c + 1];
+    w.particle_cell[i] = static_cast<int32_t>(c);
+    ++w.cell_start[c + 1];
   }
-  std::partial_sum(L.cell_start.begin(), L.cell_start.end(), L.cell_start.begin());
-  L.cell_particles.resize(n);
-  std::vector<uint32_t>& fill = L.cursor;
-  fill.assign(L.cell_start.begin(), L.cell_start.end() - 1);
-  for (size_t i = 0; i < n; ++i) L.cell_particles[fill[L.particle_cell[i]]++] = static_cast<int32_t>(i);
+  std::partial_sum(w.cell_start.begin(), w.cell_start.end(), w.cell_start.begin());
+  w.cell_particles.resize(n);
+  std::vector<int64_t> fill(w.cell_start.begin(), w.cell_start.end() - 1);
+  for (size_t i = 0; i < n; ++i) w.cell_particles[fill[w.particle_cell[i]]++] = static_cast<int32_t>(i);
 }
 
 // resize() that grows a filled vector by 1/8 beyond the size, not by the 2x
@@ -192,8 +221,7 @@ void build_reverse_index(PairList& L, size_t n) {
   trim_capacity(L.between_rolling, L.between_rolling.size());
   std::fill(L.between_output.begin(), L.between_output.end(), PairForce{});
   std::fill(L.between_rolling.begin(), L.between_rolling.end(), Vec3{});
-  std::vector<uint32_t>& cursor = L.cursor;
-  cursor.assign(L.reverse_start.begin(), L.reverse_start.end() - 1);
+  std::vector<uint32_t> cursor(L.reverse_start.begin(), L.reverse_start.end() - 1);
   uint32_t k = 0;
   for (int64_t i = 0; i < ni; ++i)
     for (int64_t s = first_between(i); s < L.start[i + 1]; ++s) {
@@ -207,22 +235,21 @@ void build_reverse_index(PairList& L, size_t n) {
 // L.carry[carry_start[i] .. carry_start[i+1]), sorted by partner: partner
 // and store entry (8 B each). The rebuild merges them into the new sorted
 // partner lists; the store itself stays where it is until reorder_store.
-void carry_open_contacts(PairList& L, int64_t n) {
-  L.carry_start.assign(static_cast<size_t>(n) + 1, 0);
+void carry_open_contacts(const PairList& L, Workspace& w, int64_t n) {
+  w.carry_start.assign(static_cast<size_t>(n) + 1, 0);
 #pragma omp parallel for schedule(static) num_threads(threads_for(n))
   for (int64_t i = 0; i < n; ++i) {
     int64_t open = 0;
     for (int64_t s = L.start[i]; s < L.start[i + 1]; ++s) open += L.contact[s] != 0;
-    L.carry_start[i + 1] = static_cast<uint32_t>(open);
+    w.carry_start[i + 1] = static_cast<uint32_t>(open);
   }
-  std::partial_sum(L.carry_start.begin(), L.carry_start.end(), L.carry_start.begin());
-  resize_with_margin(L.carry, static_cast<size_t>(L.carry_start[n]));
-  trim_capacity(L.carry, L.carry.size());
+  std::partial_sum(w.carry_start.begin(), w.carry_start.end(), w.carry_start.begin());
+  w.carry.resize(static_cast<size_t>(w.carry_start[n]));
 #pragma omp parallel for schedule(static) num_threads(threads_for(n))
   for (int64_t i = 0; i < n; ++i) {
-    int64_t o = L.carry_start[i];
+    int64_t o = w.carry_start[i];
     for (int64_t s = L.start[i]; s < L.start[i + 1]; ++s)
-      if (L.contact[s] != 0) L.carry[o++] = {L.partner[s], L.contact[s]};
+      if (L.contact[s] != 0) w.carry[o++] = {L.partner[s], L.contact[s]};
   }
 }
 
@@ -231,8 +258,7 @@ void carry_open_contacts(PairList& L, int64_t n) {
 // moves ends at an entry whose own contact is not kept, or closes on
 // itself. One pass, one copy per moved entry; then the store holds the
 // empty contact and the open contacts in slot order, entries 1..open.
-void reorder_store(PairList& L, size_t open) {
-  std::vector<uint32_t>& to = L.moved_to;
+void reorder_store(PairList& L, std::vector<uint32_t>& to, size_t open) {
   std::vector<StoreEntry>& h = L.history;
   for (size_t k = 1; k < to.size(); ++k) {
     uint32_t d = to[k];
@@ -303,26 +329,25 @@ void build_pair_list(const Model& model, Particles& p, PairList& L) {
   // closes it, whatever the skin.
   const double margin = model.skin + beyond_contact_reach(model, r_max);
   const CellGrid g = make_grid(model, p, 2.0 * r_max + margin);
-  bin_particles(g, p, L);
+  Workspace w;
+  bin_particles(g, p, w);
   const PeriodicImage image(model.domain.periodic,
                             {model.domain.length().x, model.domain.length().y, model.domain.length().z});
   const std::array<bool, 3> periodic = model.domain.periodic;
   const bool have_old =
       static_cast<int64_t>(L.start.size()) == n + 1 && L.contact.size() == L.partner.size() && !L.history.empty();
 
-  if (have_old) carry_open_contacts(L, n);
-  L.moved_to.assign(have_old ? L.history.size() : 0, 0u);
-  trim_capacity(L.moved_to, L.moved_to.size());
+  if (have_old) carry_open_contacts(L, w, n);
+  w.moved_to.assign(have_old ? L.history.size() : 0, 0u);
 
   // The new list is written over the old one: its open contacts are in
-  // L.carry now, and nothing else of it is read again.
+  // w.carry now, and nothing else of it is read again.
   // The old list's slots: each thread's share of them sizes its buffer.
   const auto listed = static_cast<int64_t>(L.partner.size());
   std::vector<int64_t>& next_start = L.start;
   next_start.assign(n + 1, 0);
-  if (L.thread_partners.size() < 2 * static_cast<size_t>(omp_get_max_threads()))
-    L.thread_partners.resize(2 * static_cast<size_t>(omp_get_max_threads()));
-  L.thread_open.assign(static_cast<size_t>(omp_get_max_threads()) + 1, 0);
+  w.thread_partners.resize(2 * static_cast<size_t>(omp_get_max_threads()));
+  w.thread_open.assign(static_cast<size_t>(omp_get_max_threads()) + 1, 0);
 
   int64_t open = 0;  // open contacts carried
   // One distance pass: each thread finds the partners of a contiguous range
@@ -334,8 +359,8 @@ void build_pair_list(const Model& model, Particles& p, PairList& L) {
     const int64_t lo = n * t / nt, hi = n * (t + 1) / nt;
     // Thread 0's partners go straight into place (its range starts at slot
     // 0); the others' wait in their own buffers until the offsets are known.
-    std::vector<int32_t>& found = t == 0 ? L.partner : L.thread_partners[2 * t];
-    std::vector<int32_t>& candidates = L.thread_partners[2 * t + 1];
+    std::vector<int32_t>& found = t == 0 ? L.partner : w.thread_partners[2 * t];
+    std::vector<int32_t>& candidates = w.thread_partners[2 * t + 1];
     found.clear();
     const auto share = static_cast<size_t>(n > 0 ? listed * (hi - lo) / n : 0);
     if (found.capacity() < share) found.reserve(share + share / 8);
@@ -344,7 +369,7 @@ void build_pair_list(const Model& model, Particles& p, PairList& L) {
     int m = 0;
     int64_t reach_total = 0;  // particles in the stencil's cells
     for (int64_t i = lo; i < hi; ++i) {
-      const int64_t c = L.particle_cell[i];
+      const int64_t c = w.particle_cell[i];
       if (c != stencil_of) {
         const int ix = static_cast<int>(c % g.count[0]);
         const int iy = static_cast<int>((c / g.count[0]) % g.count[1]);
@@ -352,7 +377,7 @@ void build_pair_list(const Model& model, Particles& p, PairList& L) {
         m = stencil_ranges(g, periodic, ix, iy, iz, ranges);
         stencil_of = c;
         reach_total = 0;
-        for (int k = 0; k < m; ++k) reach_total += L.cell_start[ranges[k].last] - L.cell_start[ranges[k].first];
+        for (int k = 0; k < m; ++k) reach_total += w.cell_start[ranges[k].last] - w.cell_start[ranges[k].first];
         if (static_cast<int64_t>(candidates.size()) < reach_total) candidates.resize(2 * reach_total);
       }
       // Branch-free scan: every particle of the stencil is written, the
@@ -361,8 +386,8 @@ void build_pair_list(const Model& model, Particles& p, PairList& L) {
       int64_t count = 0;
       const double xi = p.x[i], yi = p.y[i], zi = p.z[i], ri = p.radius[i] + margin;
       for (int k = 0; k < m; ++k)
-        for (int64_t s = L.cell_start[ranges[k].first], e = L.cell_start[ranges[k].last]; s < e; ++s) {
-          const int32_t j = L.cell_particles[s];
+        for (int64_t s = w.cell_start[ranges[k].first], e = w.cell_start[ranges[k].last]; s < e; ++s) {
+          const int32_t j = w.cell_particles[s];
           const double dx = image.fold(0, p.x[j] - xi), dy = image.fold(1, p.y[j] - yi),
                        dz = image.fold(2, p.z[j] - zi), reach = ri + p.radius[j];
           out[count] = j;
@@ -388,35 +413,35 @@ void build_pair_list(const Model& model, Particles& p, PairList& L) {
     // into its new sorted partner list, first naming the old entries.
     int64_t carried = 0;
     for (int64_t i = lo; i < hi; ++i) {
-      int64_t o = have_old ? L.carry_start[i] : 0;
-      const int64_t o_end = have_old ? L.carry_start[i + 1] : 0;
+      int64_t o = have_old ? w.carry_start[i] : 0;
+      const int64_t o_end = have_old ? w.carry_start[i + 1] : 0;
       for (int64_t s = next_start[i]; s < next_start[i + 1]; ++s) {
         const int32_t j = L.partner[s];
-        while (o < o_end && L.carry[o].partner < j) ++o;
-        const bool kept = o < o_end && L.carry[o].partner == j;
-        L.contact[s] = kept ? L.carry[o].contact : 0u;
+        while (o < o_end && w.carry[o].partner < j) ++o;
+        const bool kept = o < o_end && w.carry[o].partner == j;
+        L.contact[s] = kept ? w.carry[o].contact : 0u;
         carried += kept;
       }
     }
-    L.thread_open[t + 1] = carried;
+    w.thread_open[t + 1] = carried;
 #pragma omp barrier
 #pragma omp single
     {
-      std::partial_sum(L.thread_open.begin(), L.thread_open.begin() + nt + 1, L.thread_open.begin());
-      open = L.thread_open[nt];
+      std::partial_sum(w.thread_open.begin(), w.thread_open.begin() + nt + 1, w.thread_open.begin());
+      open = w.thread_open[nt];
     }
     // Then their new entries, in slot order: this thread's from 1 + the
     // contacts the threads before it carried.
-    uint32_t entry = static_cast<uint32_t>(L.thread_open[t]);
+    uint32_t entry = static_cast<uint32_t>(w.thread_open[t]);
     for (int64_t s = next_start[lo]; s < next_start[hi]; ++s)
       if (L.contact[s] != 0) {
-        L.moved_to[L.contact[s]] = ++entry;
+        w.moved_to[L.contact[s]] = ++entry;
         L.contact[s] = entry;
       }
   }
   if (have_old) {
     const size_t peak = L.history.size();  // open contacts and holes: what the store held at most since the last build
-    reorder_store(L, static_cast<size_t>(open));
+    reorder_store(L, w.moved_to, static_cast<size_t>(open));
     trim_capacity(L.history, peak);
   } else {
     L.history.assign(1, StoreEntry{});
@@ -429,6 +454,7 @@ void build_pair_list(const Model& model, Particles& p, PairList& L) {
   L.y0.assign(p.y.begin(), p.y.end());
   L.z0.assign(p.z.begin(), p.z.end());
   L.set_reference_error();
+  L.rebuild_workspace = w.bytes();
   ++L.builds;
 }
 

@@ -16,8 +16,8 @@ namespace drumdem {
 // Wrap positions into the box on periodic axes, rebuild the list and carry
 // the open contacts of pairs present before and after (new pairs start
 // apart): the store then holds them in slot order, without holes; the
-// outputs between force blocks zero. One distance pass, in parallel; no allocation once the
-// scratch has grown.
+// outputs between force blocks zero. One distance pass, in parallel; the
+// rebuild's workspace is its own, freed when it ends.
 void build_pair_list(const Model& model, Particles& particles, PairList& pairs);
 
 // The cell order of the particles: new particle k is old particle order[k].

@@ -31,8 +31,7 @@ void assign_drum_slots(const Model& model, State& s) {
   const auto old_slot = [&](size_t i) -> int64_t { return per_particle ? static_cast<int64_t>(i) : s.drum_slot[i]; };
 
   // The new slots, in particle order.
-  std::vector<int32_t>& next = s.drum_slot_next;
-  next.resize(n);
+  std::vector<int32_t> next(n);
   const double margin = model.skin;
   // Lifters reach in to R - height (their tips' corners half a width further).
   const double inner = d.lifters.count > 0 ? d.lifters.height + 0.5 * d.lifters.width : 0.0;
@@ -77,7 +76,7 @@ void assign_drum_slots(const Model& model, State& s) {
     }
   s.drum_history.resize(kept);
   s.drum_active.resize(kept);
-  std::swap(s.drum_slot, next);
+  s.drum_slot = std::move(next);
   // A slot's load is zero while none of its contacts is live
   // (boundary/drum.cpp), and the step writes it before any read otherwise.
   s.drum_load.assign(static_cast<size_t>(slots), DrumLoad{});

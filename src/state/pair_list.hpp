@@ -71,8 +71,8 @@ struct PairForce {
 // Layout, per slot: partner 4 B and contact 4 B (read for every slot every
 // step); per slot between blocks, its reverse_slot and between_position 4 B
 // each and its output 48 B (72 B where a pair resists rolling); a rebuild
-// writes the new list over the old one. Per open contact: its history (128 B) in the store, and at a rebuild 8 B
-// of carried index plus 4 B of the store's move. A pair that is listed but
+// writes the new list over the old one. Per open contact: its history (128 B) in the store, and during a
+// rebuild 8 B of carried index plus 4 B of the store's move (its workspace). A pair that is listed but
 // not touching costs the step its partner index, its contact index and the
 // partner's position and radius.
 //
@@ -116,25 +116,10 @@ struct PairList {
   void set_reference_error();
   int64_t builds = 0;
 
-  // Scratch kept between rebuilds so a rebuild does not allocate once warm.
-  // The old list's open contacts during a rebuild, by particle (carry_start,
-  // size N+1): partner and store entry (neighbor/verlet.cpp); and the new
-  // entry of each old store entry (0: not carried).
-  struct Carried {
-    int32_t partner;
-    uint32_t contact;
-  };
-  std::vector<uint32_t> carry_start;  // 32-bit, as the slots
-  std::vector<uint32_t> cursor;       // the counting sorts' cursor: per cell (binning), per particle (reverse index)
-  std::vector<Carried> carry;
-  std::vector<uint32_t> moved_to;
-  std::vector<int64_t> thread_open;  // open contacts each thread carried (their first new entry)
-  // Per OpenMP thread t: [2t] the partners it found this build, [2t+1] its
-  // candidate buffer.
-  std::vector<std::vector<int32_t>> thread_partners;
-  std::vector<int64_t> cell_start;
-  std::vector<int32_t> cell_particles;
-  std::vector<int32_t> particle_cell;
+  // Bytes of the last rebuild's workspace (cells, carried contacts, the
+  // store's moves, thread buffers: neighbor/verlet.cpp), held only while it
+  // runs: what a rebuild adds to bytes() at its peak.
+  size_t rebuild_workspace = 0;
   // Per OpenMP thread: the slots whose contact opens this step, in slot
   // order, until open_pending() gives them store entries.
   struct Pending {
@@ -228,22 +213,12 @@ void PairList::each_array(F&& f) const {
   f("pairs.between_start", b(between_start));
   f("pairs.between_position", b(between_position));
   f("pairs.x0 y0 z0", b(x0) + b(y0) + b(z0));
-  f("pairs.carry_start", b(carry_start));
-  f("pairs.cursor", b(cursor));
-  f("pairs.carry", b(carry));
-  f("pairs.moved_to", b(moved_to));
-  f("pairs.thread_open", b(thread_open));
-  size_t partners = b(thread_partners), opened = b(pending);
-  for (const auto& t : thread_partners) partners += b(t);
+  size_t opened = b(pending);
   for (const auto& t : pending) opened += b(t);
-  f("pairs.thread_partners", partners);
   f("pairs.pending", opened);
   size_t left = b(holes) + b(closed);
   for (const auto& t : closed) left += b(t);
   f("pairs.holes", left);
-  f("pairs.cell_start", b(cell_start));
-  f("pairs.cell_particles", b(cell_particles));
-  f("pairs.particle_cell", b(particle_cell));
 }
 
 }  // namespace drumdem

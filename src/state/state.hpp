@@ -60,7 +60,6 @@ struct State {
   // history only while it is live. Derived (normal_force or max_overlap != 0).
   std::vector<uint8_t> drum_active;
   std::vector<DrumLoad> drum_load;     // [drum_slot[i]], this step's loads on the drum (not history); zero without contact
-  std::vector<int32_t> drum_slot_next;  // scratch of assign_drum_slots: the new slots (not state)
   Wetting wetting;                           // spray zones' work on the particles (empty without sprays)
   std::vector<Bond> bonds;                   // bonded contacts, sorted by (i, j) (granulation/bonds.hpp)
   double drum_angle = 0.0;                   // rad turned by the drum since t = 0
@@ -84,7 +83,6 @@ struct State {
     f("drum_history", b(drum_history));
     f("drum_active", b(drum_active));
     f("drum_load", b(drum_load));
-    f("drum_slot_next", b(drum_slot_next));
     f("wetting", b(wetting.spray_time) + b(wetting.dry_time) + b(wetting.zone_energy) + b(wetting.spray) +
                      b(wetting.inside) + b(wetting.residence) + b(wetting.passes));
     f("bonds", b(bonds));
