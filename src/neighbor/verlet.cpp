@@ -163,33 +163,6 @@ void bin_particles(const CellGrid& g, const Particles& p, Workspace& w) {
   for (size_t i = 0; i < n; ++i) w.cell_particles[fill[w.particle_cell[i]]++] = static_cast<int32_t>(i);
 }
 
-// resize() that grows a filled vector by 1/8 beyond the size, not by the 2x
-// of std::vector's growth: the per-slot arrays are most of the memory, and a
-// list that grows a little at a rebuild must not double them. The first
-// build sizes them exactly.
-template <class T>
-void resize_with_margin(std::vector<T>& v, size_t n) {
-  if (v.capacity() < n) v.reserve(v.empty() ? n : n + n / 8);
-  v.resize(n);
-}
-
-// And back: a vector whose capacity is more than 1.25x what it needs
-// (`need`: its size, or for the store its size before the rebuild dropped
-// the holes, which the contacts opening before the next rebuild fill
-// again) gets the need plus 1/8 at this rebuild: a bed that loosened, as
-// a drum starting to turn does (the turning cascading-3d slice keeps 63 %
-// of its settled contacts), gives its memory back; one whose need holds
-// within 1/8 is never reallocated (grown by 1/8, trimmed beyond 1/4).
-template <class T>
-void trim_capacity(std::vector<T>& v, size_t need) {
-  need = std::max(need, v.size());
-  if (v.capacity() <= need + need / 4 + 64) return;
-  std::vector<T> kept;
-  kept.reserve(need + need / 8);
-  kept.assign(v.begin(), v.end());
-  v.swap(kept);
-}
-
 // The slots between force blocks, by partner (state/pair_list.hpp), in slot
 // order: a counting sort. Partners are sorted within each owner's slots, so
 // those beyond the owner's block are the last ones. Their outputs zero.
@@ -363,7 +336,7 @@ void build_pair_list(const Model& model, Particles& p, PairList& L) {
     std::vector<int32_t>& candidates = w.thread_partners[2 * t + 1];
     found.clear();
     const auto share = static_cast<size_t>(n > 0 ? listed * (hi - lo) / n : 0);
-    if (found.capacity() < share) found.reserve(share + share / 8);
+    if (found.capacity() < share) found.reserve(share + share / 16);
     std::array<CellRange, 18> ranges;
     int64_t stencil_of = -1;  // particles come mostly in cell order: reuse the stencil
     int m = 0;
@@ -395,7 +368,7 @@ void build_pair_list(const Model& model, Particles& p, PairList& L) {
         }
       std::sort(out, out + count);
       const size_t now = found.size() + static_cast<size_t>(count);
-      if (now > found.capacity()) found.reserve(now + now / 8);  // 1/8 beyond, not std::vector's 2x
+      if (now > found.capacity()) found.reserve(now + now / 16);  // as resize_with_margin
       found.insert(found.end(), out, out + count);
       next_start[i + 1] = count;
     }

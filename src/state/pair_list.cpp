@@ -18,20 +18,10 @@ size_t PairList::open_contacts() const {
   return static_cast<size_t>(std::count_if(contact.begin(), contact.end(), [](uint32_t c) { return c != 0; }));
 }
 
-namespace {
-// Room for n store entries: exact the first time, then 1/8 beyond (the
-// store grows by the contacts that open between rebuilds).
-template <class T>
-void grow_store(std::vector<T>& v, size_t n) {
-  if (v.capacity() < n) v.reserve(v.size() <= 1 ? n : n + n / 8);
-  v.resize(n);
-}
-}  // namespace
-
 ContactHistory& PairList::open_contact(size_t slot, const ContactHistory& h) {
   if (history.empty()) history.assign(1, StoreEntry{});
   const size_t k = history.size();
-  grow_store(history, k + 1);
+  resize_with_margin(history, k + 1);
   static_cast<ContactHistory&>(history[k]) = h;
   contact[slot] = static_cast<uint32_t>(k);
   return history[k];
@@ -99,7 +89,7 @@ void PairList::open_pending(int threads) {
   // holes[next, count) those not reached yet.
   size_t kept = 0, next = 0, k = history.size();
   const size_t count = holes.size();
-  grow_store(history, k + (opening > count ? opening - count : 0));
+  resize_with_margin(history, k + (opening > count ? opening - count : 0));
   for (int t = 0; t < threads; ++t)
     for (const Pending& e : pending[t]) {
       const uint32_t near = entry_near(contact, e.slot);

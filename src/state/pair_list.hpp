@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "core/vec3.hpp"
+#include "state/capacity.hpp"
 #include "state/contact_history.hpp"
 
 namespace drumdem {
@@ -35,12 +36,6 @@ inline int64_t force_block_size(int64_t n) {
   int64_t b = 1;
   while (2 * b <= std::min(kMaxForceBlock, n / 32)) b *= 2;
   return b;
-}
-
-// Bytes a vector holds (its capacity): what each_array reports.
-template <class V>
-size_t capacity_bytes(const V& v) {
-  return v.capacity() * sizeof(typename V::value_type);
 }
 
 // An entry of the store of open contacts: a contact's history on two whole

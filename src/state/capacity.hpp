@@ -1,0 +1,40 @@
+// How the list's and the store's vectors grow and shrink: by a sixteenth,
+// not by std::vector's doubling. The per-slot arrays and the store of open
+// contacts are most of the memory (docs/performance.md), and a need that
+// rises a little must not double them; a bed that loosens (a drum starting
+// to turn keeps about 60 % of its settled contacts) gives its memory back.
+#pragma once
+#include <algorithm>
+#include <cstddef>
+#include <vector>
+
+namespace drumdem {
+
+// Bytes a vector holds (its capacity): what State::each_array reports.
+template <class V>
+size_t capacity_bytes(const V& v) {
+  return v.capacity() * sizeof(typename V::value_type);
+}
+
+// resize(n), growing a vector past its capacity to n plus 1/16 (exactly n
+// the first time: a first build or restore knows its size).
+template <class T>
+void resize_with_margin(std::vector<T>& v, size_t n) {
+  if (v.capacity() < n) v.reserve(v.size() <= 1 ? n : n + n / 16);
+  v.resize(n);
+}
+
+// A vector holding more than 1/8 beyond `need` (at least its size) is
+// copied into need plus 1/16: a need that holds within 1/16 never
+// reallocates, one that falls by more than 1/16 does once.
+template <class T>
+void trim_capacity(std::vector<T>& v, size_t need) {
+  need = std::max(need, v.size());
+  if (v.capacity() <= need + need / 8 + 64) return;
+  std::vector<T> kept;
+  kept.reserve(need + need / 16);
+  kept.assign(v.begin(), v.end());
+  v.swap(kept);
+}
+
+}  // namespace drumdem
