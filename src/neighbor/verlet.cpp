@@ -5,9 +5,11 @@
 #include <cmath>
 #include <numeric>
 
+#include <fmt/format.h>
 #include <omp.h>
 
 #include "contact/law_registry.hpp"
+#include "core/error.hpp"
 #include "core/periodic.hpp"
 #include "core/threads.hpp"
 
@@ -319,6 +321,7 @@ void build_pair_list(const Model& model, Particles& p, PairList& L) {
   const auto listed = static_cast<int64_t>(L.partner.size());
   std::vector<int64_t>& next_start = L.start;
   next_start.assign(n + 1, 0);
+  int64_t found_total = 0;  // pairs within reach; more than kMaxSlots cannot be indexed
   w.thread_partners.resize(2 * static_cast<size_t>(omp_get_max_threads()));
   w.thread_open.assign(static_cast<size_t>(omp_get_max_threads()) + 1, 0);
 
@@ -376,12 +379,17 @@ void build_pair_list(const Model& model, Particles& p, PairList& L) {
 #pragma omp single
     {
       std::partial_sum(next_start.begin(), next_start.end(), next_start.begin());
+      found_total = next_start[n];
+      if (found_total > kMaxSlots) {  // an empty list for the rest of the pass; the error after it
+        std::fill(next_start.begin(), next_start.end(), int64_t{0});
+        L.partner.clear();
+      }
       resize_with_margin(L.partner, next_start[n]);  // thread 0's partners kept; the contacts rewritten in place
       resize_with_margin(L.contact, next_start[n]);
       trim_capacity(L.partner, L.partner.size());
       trim_capacity(L.contact, L.contact.size());
     }
-    if (t != 0) std::copy(found.begin(), found.end(), L.partner.begin() + next_start[lo]);
+    if (t != 0 && found_total <= kMaxSlots) std::copy(found.begin(), found.end(), L.partner.begin() + next_start[lo]);
     // Carry the contacts: merge each i's old open contacts (sorted by j)
     // into its new sorted partner list, first naming the old entries.
     int64_t carried = 0;
@@ -412,6 +420,10 @@ void build_pair_list(const Model& model, Particles& p, PairList& L) {
         L.contact[s] = entry;
       }
   }
+  if (found_total > kMaxSlots)
+    throw Error(fmt::format("pair list: {} pairs of particles within reach, more than the {} its 32-bit slot "
+                            "indices can number (about 4e8 particles of a dense bed)",
+                            found_total, kMaxSlots));
   if (have_old) {
     const size_t peak = L.history.size();  // open contacts and holes: what the store held at most since the last build
     reorder_store(L, w.moved_to, static_cast<size_t>(open));

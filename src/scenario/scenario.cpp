@@ -455,6 +455,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file, State*
     if (sc.state.particles.size() == 0) root.fail("particle", "or [fill] is required: the run has no particles");
   }
   scenario_sections::add_wall_layer(root, m, sc.state, particle_lines);
+  sc.state.particles.shrink_to_fit();
   if (!(m.drum && m.drum->wall_layer.size() > 0))
     for (size_t i = 0; i < sc.state.particles.size(); ++i)
       if (sc.state.particles.fixed(i))

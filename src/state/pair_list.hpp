@@ -77,14 +77,17 @@ struct PairForce {
 // its entry unnamed (a hole); one that opens between rebuilds gets a hole
 // near its slot's neighbours, or the next entry at the end, at the end of
 // the step's pair loop (open_pending: in slot order, the same entries for
-// any thread count). Indices are 32-bit: up to 2^31 slots and open contacts, some
-// 4e8 particles.
+// any thread count). Indices are 32-bit: up to 2^31 - 1 slots and open
+// contacts (kMaxSlots), some 4e8 particles; a build that finds more stops
+// with an error.
 //
 // between_output[q] is this step's force of the slot reverse_slot[q] while
 // its contact is open, zero while it is apart (the pair loop zeroes it when
 // the contact closes; a rebuild zeroes them all). Owner i's slots between
 // blocks are the last of its slots (partners are sorted), numbered in slot
 // order from between_start[i]; between_position gives each its q.
+inline constexpr int64_t kMaxSlots = INT32_MAX;
+
 struct PairList {
   std::vector<int64_t> start;              // size N+1
   std::vector<int32_t> partner;            // 4 B per slot

@@ -2,6 +2,8 @@
 
 #include <numbers>
 
+#include "state/capacity.hpp"
+
 namespace drumdem {
 
 void Particles::add(Vec3 p, Vec3 v, Vec3 w, double r, double density, int mat) {
@@ -30,8 +32,20 @@ void Particles::permute(const std::vector<int32_t>& order) {
   apply(radius); apply(mass); apply(inv_mass); apply(inv_inertia); apply(wet_surface_energy); apply(material); apply(id);
 }
 
+void Particles::shrink_to_fit() {
+  for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &fx, &fy, &fz, &tx, &ty, &tz, &radius, &mass, &inv_mass,
+                  &inv_inertia, &wet_surface_energy})
+    v->shrink_to_fit();
+  material.shrink_to_fit();
+  id.shrink_to_fit();
+}
+
 size_t Particles::bytes() const {
-  return x.capacity() * sizeof(double) * 21 + material.capacity() * sizeof(int32_t) * 2;
+  size_t b = 0;
+  for (const auto* v : {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &fx, &fy, &fz, &tx, &ty, &tz, &radius, &mass,
+                        &inv_mass, &inv_inertia, &wet_surface_energy})
+    b += capacity_bytes(*v);
+  return b + capacity_bytes(material) + capacity_bytes(id);
 }
 
 }  // namespace drumdem

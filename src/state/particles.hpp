@@ -1,7 +1,7 @@
 // Particle state as structure of arrays.
 // Hot, read every step: position, velocity, spin, radius, inverse mass and
 // inertia (8 bytes each). Force and torque accumulators are rewritten each
-// step. Cold: material index and id. Wet surface energy (granulation). 21 doubles + 2 ints = 176 B/particle.
+// step. Cold: material index and id. Wet surface energy (granulation). 20 doubles + 2 ints = 168 B/particle.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -56,6 +56,9 @@ struct Particles {
   void add(Vec3 position, Vec3 velocity, Vec3 spin, double radius, double density, int material);
   // Reorder: new particle k is old particle order[k].
   void permute(const std::vector<int32_t>& order);
+  // Give back the capacity beyond the size (a fill appends one particle at
+  // a time, and std::vector's doubling can leave up to twice the arrays).
+  void shrink_to_fit();
   size_t bytes() const;
 };
 

@@ -8,6 +8,7 @@
 #include "contact/law_registry.hpp"
 #include "core/error.hpp"
 #include "scenario/scenario.hpp"
+#include "support/scenario_texts.hpp"
 
 namespace drumdem {
 namespace {
@@ -92,6 +93,16 @@ TEST(Scenario, GoodFileCompilesModelAndState) {
   EXPECT_EQ(sc.stages[0].steps, static_cast<int64_t>(std::ceil(1.0e-4 / (0.2 * dtc))));
   EXPECT_NEAR(sc.state.particles.mass[1], 2650.0 * 4.0 / 3.0 * M_PI * std::pow(0.25e-3, 3), 1e-15);
   EXPECT_EQ(sc.record.contacts.size(), 1u);
+}
+
+// A fill appends its particles one at a time; the loaded state holds the
+// particle arrays at their size (20 doubles and 2 ints a particle), not
+// std::vector's doubled capacity.
+TEST(Scenario, FilledParticlesHoldNoSpareCapacity) {
+  const Scenario sc = parse_scenario(test::capped_drum, "capped.toml");
+  const size_t n = sc.state.particles.size();
+  ASSERT_EQ(n, 40u);
+  EXPECT_EQ(sc.state.particles.bytes(), n * (20 * sizeof(double) + 2 * sizeof(int32_t)));
 }
 
 TEST(Scenario, RestitutionSetsTheDashpot) {
