@@ -36,6 +36,7 @@ SettledDrum large_drum(const SettledDrum& slice, int64_t copies) {
       p.inv_mass.back() = a.inv_mass[i];
       p.inv_inertia.back() = a.inv_inertia[i];
     }
+  p.shrink_to_fit();  // appended one at a time: no doubled capacity in the memory figures
   d.state.time = slice.state.time;
   d.state.step = slice.state.step;
   d.state.drum_angle = slice.state.drum_angle;

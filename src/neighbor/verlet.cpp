@@ -432,6 +432,11 @@ void build_pair_list(const Model& model, Particles& p, PairList& L) {
     L.history.assign(1, StoreEntry{});
   }
   L.clear_holes();  // the store is compact
+  // The steps' lists of opening and closing contacts are empty between
+  // steps; after a step that opened many at once (a fresh bed's first
+  // contacts: 34 B a particle on the 10^6-sphere drum) they give it back.
+  for (auto& q : L.pending) trim_capacity(q, 0);
+  for (auto& q : L.closed) trim_capacity(q, 0);
   L.rolling = has_rolling(model);
   build_reverse_index(L, static_cast<size_t>(n));
 
