@@ -22,30 +22,32 @@ void Particles::add(Vec3 p, Vec3 v, Vec3 w, double r, double density, int mat) {
   material.push_back(mat);
 }
 
+namespace {
+// f(v) for each of the particles' arrays: the one list that permute,
+// shrink_to_fit and bytes share (the checkpoint keeps its own, named).
+template <class P, class F>
+void each_particle_array(P& p, F&& f) {
+  f(p.x); f(p.y); f(p.z); f(p.vx); f(p.vy); f(p.vz); f(p.wx); f(p.wy); f(p.wz);
+  f(p.fx); f(p.fy); f(p.fz); f(p.tx); f(p.ty); f(p.tz);
+  f(p.radius); f(p.mass); f(p.inv_mass); f(p.inv_inertia); f(p.wet_surface_energy); f(p.material); f(p.id);
+}
+}  // namespace
+
 void Particles::permute(const std::vector<int32_t>& order) {
-  auto apply = [&](auto& v) {
+  each_particle_array(*this, [&](auto& v) {
     auto old = v;
     for (size_t k = 0; k < order.size(); ++k) v[k] = old[order[k]];
-  };
-  apply(x); apply(y); apply(z); apply(vx); apply(vy); apply(vz); apply(wx); apply(wy); apply(wz);
-  apply(fx); apply(fy); apply(fz); apply(tx); apply(ty); apply(tz);
-  apply(radius); apply(mass); apply(inv_mass); apply(inv_inertia); apply(wet_surface_energy); apply(material); apply(id);
+  });
 }
 
 void Particles::shrink_to_fit() {
-  for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &fx, &fy, &fz, &tx, &ty, &tz, &radius, &mass, &inv_mass,
-                  &inv_inertia, &wet_surface_energy})
-    v->shrink_to_fit();
-  material.shrink_to_fit();
-  id.shrink_to_fit();
+  each_particle_array(*this, [](auto& v) { v.shrink_to_fit(); });
 }
 
 size_t Particles::bytes() const {
   size_t b = 0;
-  for (const auto* v : {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &fx, &fy, &fz, &tx, &ty, &tz, &radius, &mass,
-                        &inv_mass, &inv_inertia, &wet_surface_energy})
-    b += capacity_bytes(*v);
-  return b + capacity_bytes(material) + capacity_bytes(id);
+  each_particle_array(*this, [&](const auto& v) { b += capacity_bytes(v); });
+  return b;
 }
 
 }  // namespace drumdem
