@@ -37,4 +37,19 @@ void trim_capacity(std::vector<T>& v, size_t need) {
   v.swap(kept);
 }
 
+// resize(n) of a vector whose elements are all written afterwards: past
+// its capacity, or more than 1/8 within it, it is freed first and taken
+// again at n plus 1/16, nothing copied. Also the first time: a count that
+// drifts from build to build (the slots between force blocks) would
+// otherwise grow it again at the next build, a copy of tens of MB into
+// fresh pages at 10^6 particles (0.19 s of a 0.5 s rebuild).
+template <class T>
+void resize_for_rewrite(std::vector<T>& v, size_t n) {
+  if (v.capacity() < n || v.capacity() > n + n / 8 + 64) {
+    std::vector<T>().swap(v);
+    v.reserve(n + n / 16);
+  }
+  v.resize(n);
+}
+
 }  // namespace drumdem
