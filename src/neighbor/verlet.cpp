@@ -10,7 +10,6 @@
 
 #include "contact/law_registry.hpp"
 #include "core/error.hpp"
-#include "core/huge_pages.hpp"
 #include "core/periodic.hpp"
 #include "core/threads.hpp"
 
@@ -126,18 +125,18 @@ int stencil_ranges(const CellGrid& g, const std::array<bool, 3>& periodic, int i
 // tens to hundreds of steps; allocating its workspace, about 40 B a
 // particle, costs it about 1 %).
 struct Workspace {
-  HugePageVector<int64_t> cell_start;  // the grid's cells: particles of cell c are cell_particles[cell_start[c] ..]
-  HugePageVector<int32_t> cell_particles;
-  HugePageVector<int32_t> particle_cell;
+  std::vector<int64_t> cell_start;  // the grid's cells: particles of cell c are cell_particles[cell_start[c] ..]
+  std::vector<int32_t> cell_particles;
+  std::vector<int32_t> particle_cell;
   // The old list's open contacts, by particle i in carry[carry_start[i] ..
   // carry_start[i+1]), sorted by partner: partner and store entry.
   struct Carried {
     int32_t partner;
     uint32_t contact;
   };
-  HugePageVector<uint32_t> carry_start;  // 32-bit, as the slots
-  HugePageVector<Carried> carry;
-  HugePageVector<uint32_t> moved_to;  // the new entry of each old store entry (0: not carried)
+  std::vector<uint32_t> carry_start;  // 32-bit, as the slots
+  std::vector<Carried> carry;
+  std::vector<uint32_t> moved_to;    // the new entry of each old store entry (0: not carried)
   std::vector<int64_t> thread_open;  // open contacts each thread carried (their first new entry)
   // Per OpenMP thread t: [2t] the partners it found, [2t+1] its candidate buffer.
   std::vector<std::vector<int32_t>> thread_partners;
@@ -162,7 +161,7 @@ void bin_particles(const CellGrid& g, const Particles& p, Workspace& w) {
   }
   std::partial_sum(w.cell_start.begin(), w.cell_start.end(), w.cell_start.begin());
   w.cell_particles.resize(n);
-  HugePageVector<int64_t> fill(w.cell_start.begin(), w.cell_start.end() - 1);
+  std::vector<int64_t> fill(w.cell_start.begin(), w.cell_start.end() - 1);
   for (size_t i = 0; i < n; ++i) w.cell_particles[fill[w.particle_cell[i]]++] = static_cast<int32_t>(i);
 }
 
@@ -193,7 +192,7 @@ void build_reverse_index(PairList& L, size_t n) {
   resize_for_rewrite(L.between_rolling, L.rolling ? between : 0);
   std::fill(L.between_output.begin(), L.between_output.end(), PairForce{});
   std::fill(L.between_rolling.begin(), L.between_rolling.end(), Vec3{});
-  HugePageVector<uint32_t> cursor(L.reverse_start.begin(), L.reverse_start.end() - 1);
+  std::vector<uint32_t> cursor(L.reverse_start.begin(), L.reverse_start.end() - 1);
   uint32_t k = 0;
   for (int64_t i = 0; i < ni; ++i)
     for (int64_t s = first_between(i); s < L.start[i + 1]; ++s) {
@@ -230,7 +229,7 @@ void carry_open_contacts(const PairList& L, Workspace& w, int64_t n) {
 // moves ends at an entry whose own contact is not kept, or closes on
 // itself. One pass, one copy per moved entry; then the store holds the
 // empty contact and the open contacts in slot order, entries 1..open.
-void reorder_store(PairList& L, HugePageVector<uint32_t>& to, size_t open) {
+void reorder_store(PairList& L, std::vector<uint32_t>& to, size_t open) {
   std::vector<StoreEntry>& h = L.history;
   for (size_t k = 1; k < to.size(); ++k) {
     uint32_t d = to[k];
