@@ -335,7 +335,7 @@ void build_pair_list(const Model& model, Particles& p, PairList& L) {
     std::vector<int32_t>& candidates = w.thread_partners[2 * t + 1];
     found.clear();
     const auto share = static_cast<size_t>(n > 0 ? listed * (hi - lo) / n : 0);
-    if (found.capacity() < share) found.reserve(share + share / 16);
+    if (found.capacity() < share) found.reserve(with_margin(share));
     std::array<CellRange, 18> ranges;
     int64_t stencil_of = -1;  // particles come mostly in cell order: reuse the stencil
     int m = 0;
@@ -367,7 +367,7 @@ void build_pair_list(const Model& model, Particles& p, PairList& L) {
         }
       std::sort(out, out + count);
       const size_t now = found.size() + static_cast<size_t>(count);
-      if (now > found.capacity()) found.reserve(now + now / 16);  // as resize_with_margin
+      if (now > found.capacity()) found.reserve(with_margin(now));
       found.insert(found.end(), out, out + count);
       next_start[i + 1] = count;
     }

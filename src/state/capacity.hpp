@@ -16,11 +16,16 @@ size_t capacity_bytes(const V& v) {
   return v.capacity() * sizeof(typename V::value_type);
 }
 
+// The policy's two numbers: a vector grows to its need plus 1/16, and one
+// holding more than 1/8 beyond its need gives the rest back.
+inline size_t with_margin(size_t need) { return need + need / 16; }
+inline bool beyond_margin(size_t capacity, size_t need) { return capacity > need + need / 8 + 64; }
+
 // resize(n), growing a vector past its capacity to n plus 1/16 (exactly n
 // the first time: a first build or restore knows its size).
 template <class T>
 void resize_with_margin(std::vector<T>& v, size_t n) {
-  if (v.capacity() < n) v.reserve(v.size() <= 1 ? n : n + n / 16);
+  if (v.capacity() < n) v.reserve(v.size() <= 1 ? n : with_margin(n));
   v.resize(n);
 }
 
@@ -30,9 +35,9 @@ void resize_with_margin(std::vector<T>& v, size_t n) {
 template <class T>
 void trim_capacity(std::vector<T>& v, size_t need) {
   need = std::max(need, v.size());
-  if (v.capacity() <= need + need / 8 + 64) return;
+  if (!beyond_margin(v.capacity(), need)) return;
   std::vector<T> kept;
-  kept.reserve(need + need / 16);
+  kept.reserve(with_margin(need));
   kept.assign(v.begin(), v.end());
   v.swap(kept);
 }
@@ -45,9 +50,9 @@ void trim_capacity(std::vector<T>& v, size_t need) {
 // fresh pages at 10^6 particles (0.19 s of a 0.5 s rebuild).
 template <class T>
 void resize_for_rewrite(std::vector<T>& v, size_t n) {
-  if (v.capacity() < n || v.capacity() > n + n / 8 + 64) {
+  if (v.capacity() < n || beyond_margin(v.capacity(), n)) {
     std::vector<T>().swap(v);
-    v.reserve(n + n / 16);
+    v.reserve(with_margin(n));
   }
   v.resize(n);
 }
