@@ -6,7 +6,7 @@ target_include_directories(drumdem_core INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 add_library(drumdem_model STATIC model/model.cpp model/time_step.cpp)
 target_link_libraries(drumdem_model PUBLIC drumdem_core)
 
-add_library(drumdem_state STATIC state/particles.cpp state/pair_list.cpp)
+add_library(drumdem_state STATIC state/particles.cpp state/pair_list.cpp state/page_vector.cpp)
 target_link_libraries(drumdem_state PUBLIC drumdem_core)
 
 add_library(drumdem_contact STATIC contact/law_registry.cpp contact/pair_driver.cpp)

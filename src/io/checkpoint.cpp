@@ -46,6 +46,7 @@ constexpr std::string_view magic = "DRUMDEM CHECKPOINT\n";
 
 template <class T> struct is_vector : std::false_type {};
 template <class T> struct is_vector<std::vector<T>> : std::true_type {};
+template <class T> struct is_vector<PageVector<T>> : std::true_type {};
 
 // The explicit field list; f(name, field) for each, same order on write and
 // read. A field is a std::vector or one trivially copyable value.

@@ -230,7 +230,7 @@ void carry_open_contacts(const PairList& L, Workspace& w, int64_t n) {
 // itself. One pass, one copy per moved entry; then the store holds the
 // empty contact and the open contacts in slot order, entries 1..open.
 void reorder_store(PairList& L, std::vector<uint32_t>& to, size_t open) {
-  std::vector<StoreEntry>& h = L.history;
+  PageVector<StoreEntry>& h = L.history;
   for (size_t k = 1; k < to.size(); ++k) {
     uint32_t d = to[k];
     if (d == 0 || d == k) continue;

@@ -8,6 +8,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "state/page_vector.hpp"
+
 namespace drumdem {
 
 // Bytes a vector holds (its capacity): what State::each_array reports.
@@ -23,8 +25,8 @@ inline bool beyond_margin(size_t capacity, size_t need) { return capacity > need
 
 // resize(n), growing a vector past its capacity to n plus 1/16 (exactly n
 // the first time: a first build or restore knows its size).
-template <class T>
-void resize_with_margin(std::vector<T>& v, size_t n) {
+template <class V>  // a std::vector or a PageVector
+void resize_with_margin(V& v, size_t n) {
   if (v.capacity() < n) v.reserve(v.size() <= 1 ? n : with_margin(n));
   v.resize(n);
 }
@@ -40,6 +42,13 @@ void trim_capacity(std::vector<T>& v, size_t need) {
   kept.reserve(with_margin(need));
   kept.assign(v.begin(), v.end());
   v.swap(kept);
+}
+
+// The store (a PageVector) gives its pages back in place.
+template <class T>
+void trim_capacity(PageVector<T>& v, size_t need) {
+  need = std::max(need, v.size());
+  if (beyond_margin(v.capacity(), need)) v.shrink_to(with_margin(need));
 }
 
 // resize(n) of a vector whose elements are all written afterwards: past

@@ -24,6 +24,7 @@
 #include "core/vec3.hpp"
 #include "state/capacity.hpp"
 #include "state/contact_history.hpp"
+#include "state/page_vector.hpp"
 
 namespace drumdem {
 
@@ -92,7 +93,7 @@ struct PairList {
   std::vector<int64_t> start;              // size N+1
   std::vector<int32_t> partner;            // 4 B per slot
   std::vector<uint32_t> contact;           // 4 B per slot: entry in history, 0 while the pair is apart
-  std::vector<StoreEntry> history;         // the store: entry 0 empty, then the open contacts (and holes)
+  PageVector<StoreEntry> history;          // the store: entry 0 empty, then the open contacts (and holes)
   std::vector<int64_t> reverse_start;      // size N+1
   std::vector<int32_t> reverse_slot;       // the slots between blocks, by partner
   std::vector<PairForce> between_output;   // this step's force of each, in reverse-index order

@@ -518,6 +518,46 @@ TEST(Step, BitIdenticalOnOneAndTwoThreads) {
 // plus 1/16 from the first time, so a count that drifts by a little from
 // one build to the next neither reallocates nor copies (a 10^6-sphere
 // rebuild spent 0.19 s of 0.5 s on that), and give memory back beyond 1/8.
+// The store's vector: contents kept through growth, shrinking and copies;
+// new elements zero; shrinking in place (the same address), to whole pages.
+TEST(Capacity, PageVectorKeepsItsContentsAndShrinksInPlace) {
+  PageVector<StoreEntry> v;
+  EXPECT_EQ(v.capacity(), 0u);
+  v.resize(3);
+  EXPECT_EQ(v.capacity(), 32u);  // one 4096-B page of 128-B entries
+  for (size_t k = 0; k < 3; ++k) EXPECT_EQ(v[k].normal_force, 0.0);
+  for (size_t k = 0; k < 3; ++k) v[k].normal_force = double(k) + 0.5;
+  resize_with_margin(v, 100000);  // growth by remapping: the first three kept, the rest zero
+  EXPECT_EQ(v.size(), 100000u);
+  EXPECT_GE(v.capacity(), 106250u);
+  EXPECT_EQ(v[2].normal_force, 2.5);
+  EXPECT_EQ(v[99999].normal_force, 0.0);
+  v[99999].max_overlap = 1e-6;
+  const PageVector<StoreEntry> copy = v;  // a copy of its own
+  v[2].normal_force = -1.0;
+  EXPECT_EQ(copy[2].normal_force, 2.5);
+  EXPECT_EQ(copy[99999].max_overlap, 1e-6);
+  EXPECT_EQ(copy.size(), 100000u);
+  v[1000].normal_force = 7.0;
+  v.resize(1000);
+  const StoreEntry* first = v.data();
+  trim_capacity(v, 1000);  // far beyond 1/8: shrunk to 1000 + 1/16 (whole pages), in place
+  EXPECT_EQ(v.data(), first);
+  EXPECT_EQ(v.capacity(), 1088u);  // 1062 entries need 34 pages of 32
+  EXPECT_EQ(v[2].normal_force, -1.0);
+  trim_capacity(v, 1000);  // within the margin: unchanged
+  EXPECT_EQ(v.capacity(), 1088u);
+  v.resize(1001);  // an element taken again within the capacity is zero, whatever the pages held
+  EXPECT_EQ(v[1000].normal_force, 0.0);
+  v.assign(1, StoreEntry{});
+  v.shrink_to(0);  // never below the size
+  EXPECT_EQ(v.capacity(), 32u);
+  v.clear();
+  v.shrink_to(0);
+  EXPECT_EQ(v.capacity(), 0u);
+  EXPECT_EQ(v.data(), nullptr);
+}
+
 TEST(Capacity, ResizeForRewriteKeepsAMarginFromTheFirstTime) {
   std::vector<double> v;
   resize_for_rewrite(v, 16000);
