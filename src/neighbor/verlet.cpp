@@ -168,7 +168,11 @@ void bin_particles(const CellGrid& g, const Particles& p, Workspace& w) {
 // The slots between force blocks, by partner (state/pair_list.hpp), in slot
 // order: a counting sort. Partners are sorted within each owner's slots, so
 // those beyond the owner's block are the last ones. Their outputs zero.
-void build_reverse_index(PairList& L, size_t n) {
+// Only a build (`give_back`) gives the arrays' memory back: a re-sort keeps
+// only the open contacts' slots (a third of the slots between blocks at
+// 10^6 spheres), and the build that follows it would take the pages again,
+// 0.19 s of faults.
+void build_reverse_index(PairList& L, size_t n, bool give_back) {
   if (L.force_block <= 0) L.force_block = force_block_size(static_cast<int64_t>(n));
   const auto ni = static_cast<int64_t>(n);
   const auto first_between = [&](int64_t i) {  // i's first slot beyond its block
@@ -186,10 +190,16 @@ void build_reverse_index(PairList& L, size_t n) {
   }
   std::partial_sum(L.reverse_start.begin(), L.reverse_start.end(), L.reverse_start.begin());
   const auto between = static_cast<size_t>(L.reverse_start[n]);
-  resize_for_rewrite(L.reverse_slot, between);
-  resize_for_rewrite(L.between_position, between);
-  resize_for_rewrite(L.between_output, between);
-  resize_for_rewrite(L.between_rolling, L.rolling ? between : 0);
+  const auto fit = [&](auto& v, size_t count) {
+    if (give_back)
+      resize_for_rewrite(v, count);
+    else
+      resize_with_margin(v, count);
+  };
+  fit(L.reverse_slot, between);
+  fit(L.between_position, between);
+  fit(L.between_output, between);
+  fit(L.between_rolling, L.rolling ? between : 0);
   std::fill(L.between_output.begin(), L.between_output.end(), PairForce{});
   std::fill(L.between_rolling.begin(), L.between_rolling.end(), Vec3{});
   std::vector<uint32_t> cursor(L.reverse_start.begin(), L.reverse_start.end() - 1);
@@ -286,7 +296,7 @@ void sort_particles_by_cell(const Model& model, Particles& p) {
 }
 
 void refresh_pair_index(PairList& L, size_t n) {
-  build_reverse_index(L, n);
+  build_reverse_index(L, n, false);
   L.set_reference_error();
   if (L.history.empty()) L.close_all();
 }
@@ -434,7 +444,7 @@ void build_pair_list(const Model& model, Particles& p, PairList& L) {
   for (auto& q : L.pending) trim_capacity(q, 0);
   for (auto& q : L.closed) trim_capacity(q, 0);
   L.rolling = has_rolling(model);
-  build_reverse_index(L, static_cast<size_t>(n));
+  build_reverse_index(L, static_cast<size_t>(n), true);
 
   L.x0.assign(p.x.begin(), p.x.end());
   L.y0.assign(p.y.begin(), p.y.end());

@@ -66,4 +66,15 @@ void resize_for_rewrite(std::vector<T>& v, size_t n) {
   v.resize(n);
 }
 
+// The same for a PageVector: grown by remapping, shrunk in place.
+template <class T>
+void resize_for_rewrite(PageVector<T>& v, size_t n) {
+  if (v.size() > n) v.resize(n);
+  if (v.capacity() < n)
+    v.reserve(with_margin(n));
+  else if (beyond_margin(v.capacity(), n))
+    v.shrink_to(with_margin(n));
+  v.resize(n);
+}
+
 }  // namespace drumdem

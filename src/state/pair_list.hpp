@@ -95,12 +95,12 @@ struct PairList {
   std::vector<uint32_t> contact;           // 4 B per slot: entry in history, 0 while the pair is apart
   PageVector<StoreEntry> history;          // the store: entry 0 empty, then the open contacts (and holes)
   std::vector<int64_t> reverse_start;      // size N+1
-  std::vector<int32_t> reverse_slot;       // the slots between blocks, by partner
-  std::vector<PairForce> between_output;   // this step's force of each, in reverse-index order
-  std::vector<Vec3> between_rolling;       // and its rolling torque (N m), where `rolling`; else empty
+  PageVector<int32_t> reverse_slot;        // the slots between blocks, by partner
+  PageVector<PairForce> between_output;    // this step's force of each, in reverse-index order
+  PageVector<Vec3> between_rolling;        // and its rolling torque (N m), where `rolling`; else empty
   bool rolling = false;                    // some pair of the model resists rolling (set with the reverse index)
   std::vector<uint32_t> between_start;     // size N+1: owner i's slots between blocks are numbered from here
-  std::vector<uint32_t> between_position;  // the q of each slot between blocks, in slot order
+  PageVector<uint32_t> between_position;   // the q of each slot between blocks, in slot order
   // Particles per force block the reverse index is built for (0: not yet
   // chosen, force_block_size).
   int64_t force_block = 0;

@@ -579,5 +579,27 @@ TEST(Capacity, ResizeForRewriteKeepsAMarginFromTheFirstTime) {
   EXPECT_EQ(v.capacity(), 0u);
 }
 
+// The reverse index's arrays are PageVectors: the same margins, to whole
+// pages, and given back in place.
+TEST(Capacity, ResizeForRewriteOfAPageVectorShrinksInPlace) {
+  PageVector<double> v;  // 512 a page
+  resize_for_rewrite(v, 16000);
+  EXPECT_EQ(v.size(), 16000u);
+  EXPECT_EQ(v.capacity(), 17408u);  // 17,000 rounded up to 34 pages
+  const double* first = v.data();
+  resize_for_rewrite(v, 16900);
+  EXPECT_EQ(v.capacity(), 17408u);
+  resize_for_rewrite(v, 15500);  // 17408 is within 15500 + 1/8 + 64 = 17501: kept
+  EXPECT_EQ(v.capacity(), 17408u);
+  resize_for_rewrite(v, 14000);  // beyond it: shrunk to 14,875 rounded up (15,360), in place
+  EXPECT_EQ(v.size(), 14000u);
+  EXPECT_EQ(v.capacity(), 15360u);
+  EXPECT_EQ(v.data(), first);
+  resize_for_rewrite(v, 20000);  // grown with the margin: 21,250 rounded up
+  EXPECT_EQ(v.capacity(), 21504u);
+  resize_for_rewrite(v, 0);
+  EXPECT_EQ(v.size(), 0u);
+}
+
 }  // namespace
 }  // namespace drumdem
