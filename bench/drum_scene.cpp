@@ -293,7 +293,13 @@ InfoProbe info_probe(const std::string& file, bool settle) {
   return p;
 }
 
-double probe_rate(const InfoProbe& probe, int64_t steps, int64_t& done, std::string& error, bool wet) {
+int64_t probe_warm_up_steps(int64_t steps, size_t n) {
+  const int64_t spin = std::min<int64_t>(kProbeSpinUp, static_cast<int64_t>(2e8 / double(std::max<size_t>(n, 1))));
+  return std::max<int64_t>({1, steps / 10, spin});
+}
+
+ProbeRun probe_rate(const InfoProbe& probe, int64_t steps, bool wet) {
+  ProbeRun r;
   State s = probe.state;
   Model model = probe.model;
   for (Spray& sp : model.sprays) {
@@ -306,26 +312,27 @@ double probe_rate(const InfoProbe& probe, int64_t steps, int64_t& done, std::str
     else
       advance(model, s, k);
   };
-  // A tenth of the steps first, untimed: the first step builds the list and
-  // starts the threads, and the copy's pages are touched for the first time.
-  const int64_t warm = std::max<int64_t>(1, steps / 10);
-  done = 0;
   try {
-    step(warm);
+    step(probe_warm_up_steps(steps, s.particles.size()));
   } catch (const Error& e) {
-    error = e.what();
-    return 0.0;
+    r.error = e.what();
+    return r;
   }
   const int64_t step0 = s.step;
   const auto t0 = std::chrono::steady_clock::now();
   try {
     step(steps);
   } catch (const Error& e) {
-    error = e.what();
+    r.error = e.what();
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  done = s.step - step0;
-  return done > 0 && seconds > 0 ? double(s.particles.size()) * double(done) / seconds : 0.0;
+  r.steps = s.step - step0;
+  r.rate = r.steps > 0 && seconds > 0 ? double(s.particles.size()) * double(r.steps) / seconds : 0.0;
+  int64_t drum = 0;
+  for (uint8_t a : s.drum_active) drum += a;
+  const ContactCount c = count_contacts(model, s);
+  r.contacts_per_particle = c.per_particle(s.particles.size()) + double(drum) / double(std::max<size_t>(s.particles.size(), 1));
+  return r;
 }
 
 int64_t spray_steps(const Scenario& sc) {

@@ -75,12 +75,28 @@ struct InfoProbe {
 };
 InfoProbe info_probe(const std::string& file, bool settle);
 
-// Time `steps` steps of the probe (on a copy of its state, after a tenth as
-// many untimed): particle-steps/s.
-// Sets `error` (and returns the rate so far) if the steps fail. `wet`: the
-// granulation step with the model's sprays on from the probe's instant
-// (wetting, bonds and the JKR reach every step, as `bench --case` wet).
-double probe_rate(const InfoProbe& probe, int64_t steps, int64_t& done, std::string& error, bool wet = false);
+// Steps a probe of n particles runs untimed before its `steps` timed ones:
+// a tenth of them (the list build, the threads' start, the copy's first
+// touch), and at least kProbeSpinUp, at most 2e8 particle-steps. A settled
+// bed that starts turning sheds contacts over its first few thousand steps
+// (the cascading-3d slice: 4.3 contacts a particle at rest, 4.0 after 300
+// steps, 3.5 after 1,000, 2.5 after 3,000 and 10,000), and the run turns
+// the bed after that for nearly all of its steps.
+inline constexpr int64_t kProbeSpinUp = 3000;
+int64_t probe_warm_up_steps(int64_t steps, size_t n);
+
+// What a probe measured on the bed it timed.
+struct ProbeRun {
+  double rate = 0.0;                  // particle-steps/s
+  int64_t steps = 0;                  // timed steps done
+  double contacts_per_particle = 0.0;  // of the bed after them (2 x pairs + walls and drum, over N)
+  std::string error;                  // set (the rate is then that of the steps done) if the steps fail
+};
+// Time `steps` steps of the probe, on a copy of its state, after
+// probe_warm_up_steps untimed. `wet`: the granulation step with the model's
+// sprays on from the probe's instant (wetting, bonds and the JKR reach
+// every step, as `bench --case` wet).
+ProbeRun probe_rate(const InfoProbe& probe, int64_t steps, bool wet = false);
 
 // How many of the scenario's steps run with a spray on (the granulation
 // step), the stages run end to end from the initial state's time.

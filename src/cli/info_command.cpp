@@ -46,26 +46,27 @@ int info_command(const std::string& file, bool json, int threads, bool settle) {
   const double froude = m.drum && g > 0 ? froude_number(radius, speed, g) : 0.0;
   const double omega_c = m.drum && g > 0 ? critical_speed(g, 2.0 * radius, sc.mean_diameter) : 0.0;
   // The rate of this machine on the bed the run turns (bench/drum_scene.hpp:
-  // info_probe): about 1e7 particle-steps (a second or two), timed on a copy:
-  // shorter probes varied by up to 50 % on a loaded machine.
+  // info_probe), spun up first (probe_warm_up_steps), then about 1e7
+  // particle-steps timed (a second or two), on a copy: shorter probes
+  // varied by up to 50 % on a loaded machine.
   const InfoProbe probe = info_probe(file, settle);
   const int64_t trial = std::clamp<int64_t>(int64_t(1e7 / double(std::max<size_t>(n, 1))), 5, 10000);
-  std::string trial_failed;
-  int64_t trial_steps = 0;
-  const double rate = probe_rate(probe, trial, trial_steps, trial_failed);
+  const ProbeRun dry = probe_rate(probe, trial);
+  const double rate = dry.rate;
+  std::string trial_failed = dry.error;
   // Steps with a spray on run the granulation step (wetting, bonds, the JKR
   // reach): timed on their own, on the same bed with the sprays on.
   const int64_t wet_steps = spray_steps(sc);
-  int64_t wet_trial_steps = 0;
-  const double wet_rate =
-      wet_steps > 0 && trial_failed.empty() ? probe_rate(probe, trial, wet_trial_steps, trial_failed, true) : 0.0;
+  double wet_rate = 0.0;
+  if (wet_steps > 0 && trial_failed.empty()) {
+    const ProbeRun wet = probe_rate(probe, trial, true);
+    wet_rate = wet.rate;
+    trial_failed = wet.error;
+  }
   const double expected =
       run_seconds_at(sc.total_steps() - wet_steps, n, rate) + run_seconds_at(wet_steps, n, wet_rate);
-  const ContactCount contacts = count_contacts(probe.model, probe.state);
-  int64_t drum_contacts = 0;
-  for (uint8_t a : probe.state.drum_active) drum_contacts += a;
-  const double trial_contacts =
-      n > 0 ? (2.0 * double(contacts.pairs) + double(contacts.walls + drum_contacts)) / double(n) : 0.0;
+  const double trial_contacts = dry.contacts_per_particle;  // of the bed timed
+  const int64_t trial_steps = dry.steps;
   const bool loose = !probe.settled && trial_contacts < 1.0;
   if (json) {
     // Valid JSON: strings escaped, a non-finite number as null.
@@ -87,12 +88,12 @@ int info_command(const std::string& file, bool json, int threads, bool settle) {
         "\"froude_number\": {}, \"critical_speed_rad_s\": {}, \"fraction_of_critical_speed\": {}, "
         "\"critical_time_step_s\": {}, \"time_step_s\": {}, \"steps\": {}, \"revolutions\": {}, "
         "\"expected_run_time_s\": {}, \"expected_run_time_is_lower_bound\": {}, \"estimate_basis\": {}, "
-        "\"estimate_on_settled_bed\": {}, \"measured_particle_steps_per_second\": {}, \"trial_steps\": {}, "
+        "\"estimate_on_settled_bed\": {}, \"measured_particle_steps_per_second\": {}, \"trial_steps\": {}, \"trial_warm_up_steps\": {}, "
         "\"trial_contacts_per_particle\": {}, \"spray_steps\": {}, \"measured_wet_particle_steps_per_second\": {}, "
         "\"threads\": {}, \"trial_error\": {}}}\n",
         str(sc.file), n, m.dimension, sc.stages.size(), num(speed), num(froude), num(omega_c),
         num(omega_c > 0 ? speed / omega_c : 0.0), num(sc.critical_time_step), num(m.time_step), sc.total_steps(),
-        num(revolutions), num(expected), loose, str(probe.basis), probe.settled, num(rate), trial_steps,
+        num(revolutions), num(expected), loose, str(probe.basis), probe.settled, num(rate), trial_steps, probe_warm_up_steps(trial, n),
         num(trial_contacts), wet_steps, num(wet_rate), omp_get_max_threads(), str(trial_failed));
     return 0;
   }
@@ -117,8 +118,8 @@ int info_command(const std::string& file, bool json, int threads, bool settle) {
       "particle-steps/s\n",
       loose ? "at least " : "", expected, expected / 3600.0, omp_get_max_threads(), sc.total_steps() - wet_steps, n,
       rate);
-  fmt::print("                measured over {} steps on {}, {:.2f} contacts/particle\n", trial_steps, probe.basis,
-             trial_contacts);
+  fmt::print("                measured over {} steps, after {} untimed, on {}; {:.2f} contacts/particle after them\n",
+             trial_steps, probe_warm_up_steps(trial, n), probe.basis, trial_contacts);
   if (wet_steps > 0)
     fmt::print(
         "                {} steps with a spray on at {:.3g} particle-steps/s (the granulation step, sprays on)\n",

@@ -181,6 +181,14 @@ TEST(InfoEstimate, RunTimeFromAMeasuredRate) {
   EXPECT_EQ(run_seconds_at(1000, 50000, 0.0), 0.0);  // no rate measured: no estimate
 }
 
+TEST(InfoEstimate, SpinsTheBedUpBeforeTiming) {
+  EXPECT_EQ(probe_warm_up_steps(200, 50000), kProbeSpinUp);  // the 3D slice: 3,000 steps, 1.5e8 particle-steps
+  EXPECT_EQ(probe_warm_up_steps(10, 1000000), 200);          // at most 2e8 particle-steps
+  EXPECT_EQ(probe_warm_up_steps(10, 4000000), 50);
+  EXPECT_EQ(probe_warm_up_steps(100000, 10), 10000);  // at least a tenth of the timed steps
+  EXPECT_EQ(probe_warm_up_steps(5, 1000000000), 1);   // and one
+}
+
 TEST(InfoEstimate, CountsTheStepsWithASprayOn) {
   // A spray on in [3e-5, 7e-5) s of the capped drum's one stage (1e-4 s):
   // the steps k with 3e-5 <= k dt < 7e-5; none before it comes on; every
@@ -217,13 +225,15 @@ TEST(InfoEstimate, ProbesTheSettledBedOnceItIsCached) {
   const InfoProbe again = info_probe(file, false);
   EXPECT_TRUE(again.settled);
   EXPECT_NE(again.basis.find("cached"), std::string::npos) << again.basis;
-  int64_t done = 0;
-  std::string error;
-  EXPECT_GT(probe_rate(again, 20, done, error), 0.0);
-  EXPECT_EQ(done, 20);
-  EXPECT_TRUE(error.empty()) << error;
-  EXPECT_GT(probe_rate(again, 20, done, error, true), 0.0);  // no sprays: the plain step
-  EXPECT_EQ(done, 20);
+  const ProbeRun dry = probe_rate(again, 20);
+  EXPECT_GT(dry.rate, 0.0);
+  EXPECT_EQ(dry.steps, 20);
+  EXPECT_TRUE(dry.error.empty()) << dry.error;
+  // The bed timed: the settled one after the spin-up, its contacts counted as count_contacts does.
+  EXPECT_GT(dry.contacts_per_particle, 0.5 * count_contacts(again.model, again.state).per_particle(again.state.particles.size()));
+  const ProbeRun wet = probe_rate(again, 20, true);  // no sprays: the plain step
+  EXPECT_GT(wet.rate, 0.0);
+  EXPECT_EQ(wet.steps, 20);
   unsetenv("DRUMDEM_SCENE_CACHE");
 }
 
