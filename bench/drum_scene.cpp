@@ -331,7 +331,8 @@ ProbeRun probe_rate(const InfoProbe& probe, int64_t steps, bool wet) {
   int64_t drum = 0;
   for (uint8_t a : s.drum_active) drum += a;
   const ContactCount c = count_contacts(model, s);
-  r.contacts_per_particle = c.per_particle(s.particles.size()) + double(drum) / double(std::max<size_t>(s.particles.size(), 1));
+  r.contacts_per_particle =
+      c.per_particle(s.particles.size()) + double(drum) / double(std::max<size_t>(s.particles.size(), 1));
   return r;
 }
 

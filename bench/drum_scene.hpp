@@ -87,10 +87,10 @@ int64_t probe_warm_up_steps(int64_t steps, size_t n);
 
 // What a probe measured on the bed it timed.
 struct ProbeRun {
-  double rate = 0.0;                  // particle-steps/s
-  int64_t steps = 0;                  // timed steps done
+  double rate = 0.0;                   // particle-steps/s
+  int64_t steps = 0;                   // timed steps done
   double contacts_per_particle = 0.0;  // of the bed after them (2 x pairs + walls and drum, over N)
-  std::string error;                  // set (the rate is then that of the steps done) if the steps fail
+  std::string error;                   // set (the rate is then that of the steps done) if the steps fail
 };
 // Time `steps` steps of the probe, on a copy of its state, after
 // probe_warm_up_steps untimed. `wet`: the granulation step with the model's

@@ -88,13 +88,15 @@ int info_command(const std::string& file, bool json, int threads, bool settle) {
         "\"froude_number\": {}, \"critical_speed_rad_s\": {}, \"fraction_of_critical_speed\": {}, "
         "\"critical_time_step_s\": {}, \"time_step_s\": {}, \"steps\": {}, \"revolutions\": {}, "
         "\"expected_run_time_s\": {}, \"expected_run_time_is_lower_bound\": {}, \"estimate_basis\": {}, "
-        "\"estimate_on_settled_bed\": {}, \"measured_particle_steps_per_second\": {}, \"trial_steps\": {}, \"trial_warm_up_steps\": {}, "
+        "\"estimate_on_settled_bed\": {}, \"measured_particle_steps_per_second\": {}, \"trial_steps\": {}, "
+        "\"trial_warm_up_steps\": {}, "
         "\"trial_contacts_per_particle\": {}, \"spray_steps\": {}, \"measured_wet_particle_steps_per_second\": {}, "
         "\"threads\": {}, \"trial_error\": {}}}\n",
         str(sc.file), n, m.dimension, sc.stages.size(), num(speed), num(froude), num(omega_c),
         num(omega_c > 0 ? speed / omega_c : 0.0), num(sc.critical_time_step), num(m.time_step), sc.total_steps(),
-        num(revolutions), num(expected), loose, str(probe.basis), probe.settled, num(rate), trial_steps, probe_warm_up_steps(trial, n),
-        num(trial_contacts), wet_steps, num(wet_rate), omp_get_max_threads(), str(trial_failed));
+        num(revolutions), num(expected), loose, str(probe.basis), probe.settled, num(rate), trial_steps,
+        probe_warm_up_steps(trial, n), num(trial_contacts), wet_steps, num(wet_rate), omp_get_max_threads(),
+        str(trial_failed));
     return 0;
   }
   fmt::print("scenario        {}\n", sc.file);

@@ -16,8 +16,8 @@
 namespace drumdem {
 
 namespace pages {
-size_t round_up(size_t bytes);  // to whole pages
-void* map(size_t bytes);        // fresh zero pages; std::bad_alloc if refused
+size_t round_up(size_t bytes);                             // to whole pages
+void* map(size_t bytes);                                   // fresh zero pages; std::bad_alloc if refused
 void* remap(void* p, size_t old_bytes, size_t new_bytes);  // keeps the contents; may move them
 void unmap(void* p, size_t bytes);
 }  // namespace pages

@@ -230,7 +230,8 @@ TEST(InfoEstimate, ProbesTheSettledBedOnceItIsCached) {
   EXPECT_EQ(dry.steps, 20);
   EXPECT_TRUE(dry.error.empty()) << dry.error;
   // The bed timed: the settled one after the spin-up, its contacts counted as count_contacts does.
-  EXPECT_GT(dry.contacts_per_particle, 0.5 * count_contacts(again.model, again.state).per_particle(again.state.particles.size()));
+  EXPECT_GT(dry.contacts_per_particle,
+            0.5 * count_contacts(again.model, again.state).per_particle(again.state.particles.size()));
   const ProbeRun wet = probe_rate(again, 20, true);  // no sprays: the plain step
   EXPECT_GT(wet.rate, 0.0);
   EXPECT_EQ(wet.steps, 20);
