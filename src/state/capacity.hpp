@@ -51,22 +51,13 @@ void trim_capacity(PageVector<T>& v, size_t need) {
   if (beyond_margin(v.capacity(), need)) v.shrink_to(with_margin(need));
 }
 
-// resize(n) of a vector whose elements are all written afterwards: past
-// its capacity, or more than 1/8 within it, it is freed first and taken
-// again at n plus 1/16, nothing copied. Also the first time: a count that
-// drifts from build to build (the slots between force blocks) would
-// otherwise grow it again at the next build, a copy of tens of MB into
-// fresh pages at 10^6 particles (0.19 s of a 0.5 s rebuild).
-template <class T>
-void resize_for_rewrite(std::vector<T>& v, size_t n) {
-  if (v.capacity() < n || beyond_margin(v.capacity(), n)) {
-    std::vector<T>().swap(v);
-    v.reserve(with_margin(n));
-  }
-  v.resize(n);
-}
-
-// The same for a PageVector: grown by remapping, shrunk in place.
+// resize(n) of a PageVector whose elements are all written afterwards:
+// past its capacity it grows to n plus 1/16 (by remapping: the pages it
+// holds kept), more than 1/8 within it it shrinks to n plus 1/16 in place.
+// The margin applies from the first time: a count that drifts from build
+// to build (the slots between force blocks) would otherwise grow it again
+// at the next build (at 10^6 particles, tens of MB of fresh pages: 0.19 s
+// of a 0.5 s rebuild).
 template <class T>
 void resize_for_rewrite(PageVector<T>& v, size_t n) {
   if (v.size() > n) v.resize(n);

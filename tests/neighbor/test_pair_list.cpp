@@ -514,10 +514,6 @@ TEST(Step, BitIdenticalOnOneAndTwoThreads) {
   }
 }
 
-// The arrays a rebuild rewrites whole (the reverse index) take their need
-// plus 1/16 from the first time, so a count that drifts by a little from
-// one build to the next neither reallocates nor copies (a 10^6-sphere
-// rebuild spent 0.19 s of 0.5 s on that), and give memory back beyond 1/8.
 // The store's vector: contents kept through growth, shrinking and copies;
 // new elements zero; shrinking in place (the same address), to whole pages.
 TEST(Capacity, PageVectorKeepsItsContentsAndShrinksInPlace) {
@@ -558,29 +554,11 @@ TEST(Capacity, PageVectorKeepsItsContentsAndShrinksInPlace) {
   EXPECT_EQ(v.data(), nullptr);
 }
 
-TEST(Capacity, ResizeForRewriteKeepsAMarginFromTheFirstTime) {
-  std::vector<double> v;
-  resize_for_rewrite(v, 16000);
-  EXPECT_EQ(v.size(), 16000u);
-  EXPECT_EQ(v.capacity(), 17000u);
-  const double* first = v.data();
-  resize_for_rewrite(v, 16900);  // within the margin: the same block
-  EXPECT_EQ(v.data(), first);
-  EXPECT_EQ(v.size(), 16900u);
-  resize_for_rewrite(v, 15200);  // 17000 is within 1/8 of 15200 (17100): kept
-  EXPECT_EQ(v.data(), first);
-  resize_for_rewrite(v, 14000);  // 17000 is beyond 14000 + 1/8 + 64 = 15814: given back
-  EXPECT_EQ(v.size(), 14000u);
-  EXPECT_EQ(v.capacity(), 14875u);
-  resize_for_rewrite(v, 20000);  // beyond the capacity: taken again with the margin
-  EXPECT_EQ(v.capacity(), 21250u);
-  resize_for_rewrite(v, 0);
-  EXPECT_EQ(v.size(), 0u);
-  EXPECT_EQ(v.capacity(), 0u);
-}
-
-// The reverse index's arrays are PageVectors: the same margins, to whole
-// pages, and given back in place.
+// The arrays a rebuild rewrites whole (the reverse index's PageVectors)
+// take their need plus 1/16 from the first time, so a count that drifts by
+// a little from one build to the next does not grow them again (a
+// 10^6-sphere rebuild spent 0.19 s of 0.5 s on that), and give memory back
+// beyond 1/8, in place; capacities are whole pages.
 TEST(Capacity, ResizeForRewriteOfAPageVectorShrinksInPlace) {
   PageVector<double> v;  // 512 a page
   resize_for_rewrite(v, 16000);
