@@ -61,13 +61,23 @@ inline NormalResult thornton_normal(const PairParams& p, double effective_radius
     return r;
   }
   if (h.max_overlap <= overlap_yield) return hertz_normal(E, R, overlap);  // never yielded: elastic
-  // Elastic unloading/reloading below delta*: R_p and delta_p from (delta*, F*).
+  // Elastic unloading/reloading below delta*: Hertz about the flattened
+  // radius R_p from the plastic overlap delta_p (Thornton 1997):
+  //   R_p = (4E*/(3F*)) X^(3/2),  X = (2F* + F_y)/(2 pi p_y),
+  //   F* = (4/3) E* sqrt(R_p) w^(3/2),  w = delta* - delta_p = (3F*/(4E*)) / sqrt(X).
+  // In t = (delta - delta_p)/w = 1 + (delta - delta*) sqrt(X) 4E*/(3F*) the
+  // Hertz force and radius about R_p read F = F* t^(3/2), a = sqrt(X t):
+  // two square roots and two independent divisions, no powers (most contacts
+  // of a bed that has yielded take this branch every step), and F = F*
+  // exactly at delta*.
   const double force_yield = pi * pi * pi * py * py * py * R * R / (6.0 * E * E);
   const double fm = h.max_force;
-  const double rp = 4.0 * E / (3.0 * fm) * std::pow((2.0 * fm + force_yield) / (2.0 * pi * py), 1.5);
-  const double overlap_plastic = h.max_overlap - std::cbrt(std::pow(3.0 * fm / (4.0 * E * std::sqrt(rp)), 2.0));
-  if (overlap <= overlap_plastic) return {0.0, 0.0};
-  return hertz_normal(E, rp, overlap - overlap_plastic);
+  const double x = (2.0 * fm + force_yield) / (2.0 * pi * py);
+  const double sqrt_x = std::sqrt(x);
+  const double t = 1.0 + (overlap - h.max_overlap) * sqrt_x * (4.0 * E / (3.0 * fm));
+  if (t <= 0.0) return {0.0, 0.0};
+  const double sqrt_t = std::sqrt(t);
+  return {fm * t * sqrt_t, sqrt_x * sqrt_t};
 }
 
 // The step every normal law ends with: the increment against the stored
