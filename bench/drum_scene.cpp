@@ -298,6 +298,13 @@ int64_t probe_warm_up_steps(int64_t steps, size_t n) {
   return std::max<int64_t>({1, steps / 10, spin});
 }
 
+double median_rate(std::vector<double> rates) {
+  if (rates.empty()) return 0.0;
+  std::sort(rates.begin(), rates.end());
+  const size_t m = rates.size() / 2;
+  return rates.size() % 2 ? rates[m] : 0.5 * (rates[m - 1] + rates[m]);
+}
+
 ProbeRun probe_rate(const InfoProbe& probe, int64_t steps, bool wet) {
   ProbeRun r;
   State s = probe.state;
@@ -319,15 +326,21 @@ ProbeRun probe_rate(const InfoProbe& probe, int64_t steps, bool wet) {
     return r;
   }
   const int64_t step0 = s.step;
-  const auto t0 = std::chrono::steady_clock::now();
-  try {
-    step(steps);
-  } catch (const Error& e) {
-    r.error = e.what();
+  std::vector<double> rates;
+  const int64_t segments = std::clamp<int64_t>(steps, 1, kProbeSegments);
+  for (int64_t k = 0; k < segments && r.error.empty(); ++k) {
+    const int64_t before = s.step;
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+      step(steps * (k + 1) / segments - steps * k / segments);
+    } catch (const Error& e) {
+      r.error = e.what();
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (s.step > before && seconds > 0) rates.push_back(double(s.particles.size()) * double(s.step - before) / seconds);
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.steps = s.step - step0;
-  r.rate = r.steps > 0 && seconds > 0 ? double(s.particles.size()) * double(r.steps) / seconds : 0.0;
+  r.rate = median_rate(rates);
   int64_t drum = 0;
   for (uint8_t a : s.drum_active) drum += a;
   const ContactCount c = count_contacts(model, s);

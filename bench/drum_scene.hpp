@@ -12,6 +12,7 @@
 #pragma once
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "bench/scenes.hpp"
 #include "model/model.hpp"
@@ -93,10 +94,17 @@ struct ProbeRun {
   std::string error;                   // set (the rate is then that of the steps done) if the steps fail
 };
 // Time `steps` steps of the probe, on a copy of its state, after
-// probe_warm_up_steps untimed. `wet`: the granulation step with the model's
+// probe_warm_up_steps untimed, in kProbeSegments timed parts: the rate is
+// the median part's, so a moment the machine gives the run's cores to
+// another job does not set it (one whole timing of regime-2d-20-quick's
+// probe, 0.6 s, came out 20 % slower than four others). `wet`: the granulation step with the model's
 // sprays on from the probe's instant (wetting, bonds and the JKR reach
 // every step, as `bench --case` wet).
 ProbeRun probe_rate(const InfoProbe& probe, int64_t steps, bool wet = false);
+inline constexpr int64_t kProbeSegments = 5;
+// The median of the parts' rates (the mean of the middle two for an even
+// count), 0 for none.
+double median_rate(std::vector<double> rates);
 
 // How many of the scenario's steps run with a spray on (the granulation
 // step), the stages run end to end from the initial state's time.

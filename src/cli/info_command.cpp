@@ -47,8 +47,9 @@ int info_command(const std::string& file, bool json, int threads, bool settle) {
   const double omega_c = m.drum && g > 0 ? critical_speed(g, 2.0 * radius, sc.mean_diameter) : 0.0;
   // The rate of this machine on the bed the run turns (bench/drum_scene.hpp:
   // info_probe), spun up first (probe_warm_up_steps), then about 1e7
-  // particle-steps timed (a second or two), on a copy: shorter probes
-  // varied by up to 50 % on a loaded machine.
+  // particle-steps timed (a second or two) in five parts, the median
+  // part's rate taken, on a copy: shorter probes varied by up to 50 % on a
+  // loaded machine.
   const InfoProbe probe = info_probe(file, settle);
   const int64_t trial = std::clamp<int64_t>(int64_t(1e7 / double(std::max<size_t>(n, 1))), 5, 10000);
   const ProbeRun dry = probe_rate(probe, trial);

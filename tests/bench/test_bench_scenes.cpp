@@ -208,6 +208,14 @@ TEST(InfoEstimate, CountsTheStepsWithASprayOn) {
   EXPECT_EQ(spray_steps(parse_scenario(test::capped_drum, "dry.toml")), 0);
 }
 
+TEST(InfoEstimate, TakesTheMedianPartsRate) {
+  // One slow part (the machine busy elsewhere) does not move the rate.
+  EXPECT_EQ(median_rate({1.2e7, 1.1e7, 0.4e7, 1.3e7, 1.15e7}), 1.15e7);
+  EXPECT_EQ(median_rate({2.0, 4.0}), 3.0);
+  EXPECT_EQ(median_rate({7.0}), 7.0);
+  EXPECT_EQ(median_rate({}), 0.0);
+}
+
 TEST(InfoEstimate, ProbesTheSettledBedOnceItIsCached) {
   const fs::path dir = scratch("info");
   setenv("DRUMDEM_SCENE_CACHE", (dir / "cache").c_str(), 1);
@@ -225,9 +233,9 @@ TEST(InfoEstimate, ProbesTheSettledBedOnceItIsCached) {
   const InfoProbe again = info_probe(file, false);
   EXPECT_TRUE(again.settled);
   EXPECT_NE(again.basis.find("cached"), std::string::npos) << again.basis;
-  const ProbeRun dry = probe_rate(again, 20);
+  const ProbeRun dry = probe_rate(again, 23);  // five timed parts of 4 or 5 steps
   EXPECT_GT(dry.rate, 0.0);
-  EXPECT_EQ(dry.steps, 20);
+  EXPECT_EQ(dry.steps, 23);
   EXPECT_TRUE(dry.error.empty()) << dry.error;
   // The bed timed: the settled one after the spin-up, its contacts counted as count_contacts does.
   EXPECT_GT(dry.contacts_per_particle,
