@@ -97,9 +97,9 @@ struct ProbeRun {
 // probe_warm_up_steps untimed, in kProbeSegments timed parts: the rate is
 // the median part's, so a moment the machine gives the run's cores to
 // another job does not set it (one whole timing of regime-2d-20-quick's
-// probe, 0.6 s, came out 20 % slower than four others). `wet`: the granulation step with the model's
-// sprays on from the probe's instant (wetting, bonds and the JKR reach
-// every step, as `bench --case` wet).
+// probe, 0.6 s, came out 20 % slower than four others). `wet`: the
+// granulation step with the model's sprays on from the probe's instant
+// (wetting, bonds and the JKR reach every step, as `bench --case` wet).
 ProbeRun probe_rate(const InfoProbe& probe, int64_t steps, bool wet = false);
 inline constexpr int64_t kProbeSegments = 5;
 // The median of the parts' rates (the mean of the middle two for an even
