@@ -285,9 +285,8 @@ InfoProbe info_probe(const std::string& file, bool settle) {
     p.model = sc.model();
     p.state = std::move(sc.state);
     prepare(p.model, p.state);
-    p.basis = drum_turns ? std::string(
-                               "the loose fill the run starts from (few contacts: a lower bound; "
-                               "info --settle settles the bed first, once, cached)")
+    p.basis = drum_turns ? std::string("the loose fill the run starts from (info --settle settles the bed first, "
+                                       "once, cached)")
                          : std::string("the scenario's first stage from its initial state");
   }
   return p;

@@ -66,8 +66,8 @@ bool settled_drum_cached(const std::string& file);
 // The bed `drumdem info` times its estimate on, best first: the scenario's
 // [initial] checkpoint (already a bed), the settled drum from the cache
 // (bench --case, or an earlier info --settle), settled now when `settle`
-// (and cached), else the loose fill the run starts from (few contacts: the
-// estimate is then a lower bound).
+// (and cached), else the loose fill the run starts from (if it still holds
+// few contacts after the probe, info calls its estimate a lower bound).
 struct InfoProbe {
   Model model;        // the model the probe steps run with
   State state;        // prepared

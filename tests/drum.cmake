@@ -19,6 +19,8 @@ add_test(NAME cli.resume_after_sigkill
          COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/cli/resume_test.sh $<TARGET_FILE:drumdem>)
 add_test(NAME cli.bad_scenarios
          COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/cli/bad_scenarios.sh $<TARGET_FILE:drumdem>)
+add_test(NAME cli.info_settle
+         COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/cli/info_settle_test.sh $<TARGET_FILE:drumdem> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.run_directory
          COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/cli/run_directory_test.sh $<TARGET_FILE:drumdem>)
 add_test(NAME cli.analyze
@@ -37,5 +39,5 @@ endif()
 add_test(NAME cli.fuzz_seeds
          COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/cli/fuzz_seeds_test.sh $<TARGET_FILE:drumdem> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.resume_after_sigkill cli.bad_scenarios cli.run_directory cli.analyze cli.analyze_3d
-                     cli.fuzz_runs_sample cli.kill_anywhere cli.faults cli.fuzz_seeds PROPERTIES TIMEOUT 300)
+                     cli.fuzz_runs_sample cli.kill_anywhere cli.faults cli.fuzz_seeds cli.info_settle PROPERTIES TIMEOUT 300)
 add_dependencies(drumdem_drum_tests drumdem)

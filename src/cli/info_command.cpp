@@ -68,7 +68,11 @@ int info_command(const std::string& file, bool json, int threads, bool settle) {
       run_seconds_at(sc.total_steps() - wet_steps, n, rate) + run_seconds_at(wet_steps, n, wet_rate);
   const double trial_contacts = dry.contacts_per_particle;  // of the bed timed
   const int64_t trial_steps = dry.steps;
+  // A loose fill that the probe left with few contacts runs faster than
+  // the bed it will form: the estimate is then a lower bound. A small fill
+  // may land during the probe, and is timed as landed.
   const bool loose = !probe.settled && trial_contacts < 1.0;
+  const std::string basis = loose ? probe.basis + "; few contacts: a lower bound" : probe.basis;
   if (json) {
     // Valid JSON: strings escaped, a non-finite number as null.
     const auto num = [](double v) { return std::isfinite(v) ? fmt::format("{}", v) : std::string("null"); };
@@ -95,7 +99,7 @@ int info_command(const std::string& file, bool json, int threads, bool settle) {
         "\"threads\": {}, \"trial_error\": {}}}\n",
         str(sc.file), n, m.dimension, sc.stages.size(), num(speed), num(froude), num(omega_c),
         num(omega_c > 0 ? speed / omega_c : 0.0), num(sc.critical_time_step), num(m.time_step), sc.total_steps(),
-        num(revolutions), num(expected), loose, str(probe.basis), probe.settled, num(rate), trial_steps,
+        num(revolutions), num(expected), loose, str(basis), probe.settled, num(rate), trial_steps,
         probe_warm_up_steps(trial, n), num(trial_contacts), wet_steps, num(wet_rate), omp_get_max_threads(),
         str(trial_failed));
     return 0;
@@ -122,7 +126,7 @@ int info_command(const std::string& file, bool json, int threads, bool settle) {
       loose ? "at least " : "", expected, expected / 3600.0, omp_get_max_threads(), sc.total_steps() - wet_steps, n,
       rate);
   fmt::print("                measured over {} steps, after {} untimed, on {}; {:.2f} contacts/particle after them\n",
-             trial_steps, probe_warm_up_steps(trial, n), probe.basis, trial_contacts);
+             trial_steps, probe_warm_up_steps(trial, n), basis, trial_contacts);
   if (wet_steps > 0)
     fmt::print(
         "                {} steps with a spray on at {:.3g} particle-steps/s (the granulation step, sprays on)\n",
