@@ -52,6 +52,7 @@ int main(int argc, char** argv) {
           p.laws = laws_of<Thornton1997, MindlinDeresiewicz>;
           p.beyond_contact = false;
           p.yield_pressure = 3.0e28;  // Pa: elastic (Table 3.7)
+          derive_yield_constants(p);
           p.surface_energy = p.max_surface_energy = 0.0;
         }
       }

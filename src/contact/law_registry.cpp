@@ -97,6 +97,7 @@ PairParams make_pair_params(const Material& a, const Material& b, LawChoice laws
   if (declares(tangential, "friction")) p.friction = friction;
   if (declares(damping, "damping_ratio")) p.damping_ratio = damping_ratio;
   if (declares(normal, "yield_pressure")) p.yield_pressure = yield_pressure;
+  derive_yield_constants(p);
   return p;
 }
 

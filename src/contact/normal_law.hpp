@@ -34,10 +34,11 @@ inline NormalResult hertz_normal(double effective_modulus, double effective_radi
 // History: max_overlap (delta*), max_force (F*).
 inline NormalResult thornton_normal(const PairParams& p, double effective_radius, double overlap,
                                     ContactHistory& h) {
+  // delta_y = (pi p_y/(2E*))^2 R* and F_y = pi^3 p_y^3 R*^2/(6E*^2), their
+  // pair constants derived once (derive_yield_constants).
   const double E = p.effective_modulus, R = effective_radius, py = p.yield_pressure;
   const double pi = std::numbers::pi;
-  const double s = pi * py / (2.0 * E);
-  const double overlap_yield = s * s * R;  // delta_y
+  const double overlap_yield = p.yield_overlap_ratio * R;  // delta_y
   if (overlap <= overlap_yield && h.max_overlap <= overlap_yield) {
     // Never yielded: Hertz, loading or not; the maxima follow by selects
     // (whether this step is past the previous maximum is a coin toss).
@@ -52,7 +53,7 @@ inline NormalResult thornton_normal(const PairParams& p, double effective_radius
     if (overlap <= overlap_yield) {
       r = hertz_normal(E, R, overlap);
     } else {
-      const double force_yield = pi * pi * pi * py * py * py * R * R / (6.0 * E * E);
+      const double force_yield = p.yield_force_ratio * R * R;
       r.force = force_yield + pi * py * R * (overlap - overlap_yield);
       r.contact_radius = std::sqrt(R * overlap);
     }
@@ -67,12 +68,12 @@ inline NormalResult thornton_normal(const PairParams& p, double effective_radius
   //   F* = (4/3) E* sqrt(R_p) w^(3/2),  w = delta* - delta_p = (3F*/(4E*)) / sqrt(X).
   // In t = (delta - delta_p)/w = 1 + (delta - delta*) sqrt(X) 4E*/(3F*) the
   // Hertz force and radius about R_p read F = F* t^(3/2), a = sqrt(X t):
-  // two square roots and two independent divisions, no powers (most contacts
-  // of a bed that has yielded take this branch every step), and F = F*
-  // exactly at delta*.
-  const double force_yield = pi * pi * pi * py * py * py * R * R / (6.0 * E * E);
+  // two square roots and one division, no powers (most contacts of a bed
+  // that has yielded take this branch every step), and F = F* exactly at
+  // delta*.
+  const double force_yield = p.yield_force_ratio * R * R;
   const double fm = h.max_force;
-  const double x = (2.0 * fm + force_yield) / (2.0 * pi * py);
+  const double x = (2.0 * fm + force_yield) * p.plastic_compliance;
   const double sqrt_x = std::sqrt(x);
   const double t = 1.0 + (overlap - h.max_overlap) * sqrt_x * (4.0 * E / (3.0 * fm));
   if (t <= 0.0) return {0.0, 0.0};

@@ -31,6 +31,12 @@ struct PairParams {
   double effective_shear_modulus = 0.0;  // G*, Pa: 1/G* = (2-nu1)/G1 + (2-nu2)/G2 (A.13)
   double friction = 0.0;                 // mu, -
   double yield_pressure = 0.0;           // p_y, Pa (thornton only); limiting contact pressure
+  // Thornton (1997) constants of E* and p_y, set by derive_yield_constants
+  // (Model::set_pair calls it), so that a contact's step does not divide by
+  // pair constants: delta_y = yield_overlap_ratio R*, F_y = yield_force_ratio R*^2.
+  double yield_overlap_ratio = 0.0;  // (pi p_y / (2 E*))^2, -
+  double yield_force_ratio = 0.0;    // pi^3 p_y^3 / (6 E*^2), Pa
+  double plastic_compliance = 0.0;   // 1 / (2 pi p_y), 1/Pa
   // JKR (normal = "jkr"): surface energy gamma of one surface, J/m^2 (the
   // work of adhesion is 2 gamma, thesis decision 5), which a contact of the
   // pair starts with; a granulation bond may change a contact's own value
@@ -56,5 +62,10 @@ struct PairParams {
 };
 
 double damping_ratio_from_restitution(double restitution);
+
+// Set the Thornton (1997) constants of p from its E* and p_y (zero while p_y
+// is zero). Whatever changes either after make_pair_params calls this again;
+// Model::set_pair does.
+void derive_yield_constants(PairParams& p);
 
 }  // namespace drumdem

@@ -17,11 +17,27 @@ int Model::material_index(const std::string& name) const {
   return -1;
 }
 
+void derive_yield_constants(PairParams& p) {
+  if (!(p.yield_pressure > 0.0)) {
+    p.yield_overlap_ratio = p.yield_force_ratio = p.plastic_compliance = 0.0;
+    return;
+  }
+  const double pi = std::numbers::pi, E = p.effective_modulus, py = p.yield_pressure;
+  // s^2 as the kernel once formed it (pi p_y / (2E*), squared), so elastic
+  // contacts keep the same bits.
+  const double s = pi * py / (2.0 * E);
+  p.yield_overlap_ratio = s * s;
+  p.yield_force_ratio = pi * pi * pi * py * py * py / (6.0 * E * E);
+  p.plastic_compliance = 1.0 / (2.0 * pi * py);
+}
+
 void Model::set_pair(int a, int b, const PairParams& params) {
   const size_t m = materials.size();
   pair_params.resize(m * m);
-  pair_params[static_cast<size_t>(a) * m + static_cast<size_t>(b)] = params;
-  pair_params[static_cast<size_t>(b) * m + static_cast<size_t>(a)] = params;
+  PairParams& ab = pair_params[static_cast<size_t>(a) * m + static_cast<size_t>(b)];
+  ab = params;
+  derive_yield_constants(ab);
+  pair_params[static_cast<size_t>(b) * m + static_cast<size_t>(a)] = ab;
 }
 
 namespace {

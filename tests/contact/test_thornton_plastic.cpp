@@ -27,6 +27,7 @@ TEST(ThorntonKernel, LoadingYieldAndUnloading) {
   p.laws.normal = law_id<Thornton1997>;
   p.effective_modulus = 38.46e9;
   p.yield_pressure = 2e8;
+  derive_yield_constants(p);
   const double r = 0.7e-3;
   const ThorntonClosedForm cf{p.effective_modulus, r, 1.0, p.yield_pressure};
   const double dy = cf.yield_overlap(), fy = cf.yield_force();
@@ -90,6 +91,34 @@ TEST(ThorntonKernel, LoadingYieldAndUnloading) {
   EXPECT_NEAR(thornton_normal(p, r, dmax, h).force / fmax, 1.0, 1e-12);
   // ... and beyond delta* continues on the plastic line.
   EXPECT_NEAR(thornton_normal(p, r, 1.1 * dmax, h).force, cf.loading_force(1.1 * dmax), 1e-12 * fmax);
+}
+
+// The kernel reads delta_y and F_y through the pair's derived constants: a
+// pair set on a model derives them from its own E* and p_y, again when set
+// anew (a changed p_y), and an elastic pair (p_y = 0) has none.
+TEST(ThorntonKernel, ThePairsYieldConstantsFollowItsModulusAndPressure) {
+  Model m;
+  m.materials = {glass()};
+  const double r = 0.5e-3;
+  for (const double p_y : {1.2077e6, 2e8}) {
+    PairParams p = make_pair_params(glass(), glass(), laws_of<Thornton1997, MindlinDeresiewicz>, 0.35, 0.1, 1e3);
+    p.yield_pressure = p_y;  // changed after make_pair_params: set_pair derives again
+    m.set_pair(0, 0, p);
+    const PairParams& q = m.pair(0, 0);
+    const ThorntonClosedForm cf{q.effective_modulus, r, 1.0, p_y};
+    EXPECT_EQ(q.yield_overlap_ratio * r, cf.yield_overlap()) << p_y;  // the same bits as s * s * R*
+    EXPECT_NEAR(q.yield_force_ratio * r * r / cf.yield_force(), 1.0, 1e-15) << p_y;
+    EXPECT_NEAR(q.plastic_compliance * 2.0 * pi * p_y, 1.0, 1e-15) << p_y;
+    ContactHistory h;
+    EXPECT_NEAR(thornton_normal(q, r, 2.0 * cf.yield_overlap(), h).force / cf.loading_force(2.0 * cf.yield_overlap()),
+                1.0, 1e-14)
+        << p_y;
+  }
+  PairParams elastic = make_pair_params(glass(), glass(), laws_of<Hertz, MindlinDeresiewicz>, 0.35, 0.1, 1e8);
+  EXPECT_EQ(elastic.yield_pressure, 0.0);  // Hertz does not declare p_y
+  EXPECT_EQ(elastic.yield_overlap_ratio, 0.0);
+  EXPECT_EQ(elastic.yield_force_ratio, 0.0);
+  EXPECT_EQ(elastic.plastic_compliance, 0.0);
 }
 
 struct Bounce {
