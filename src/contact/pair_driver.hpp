@@ -1,7 +1,7 @@
 // The pair driver: every listed pair of a thread's particles through its
-// contact laws (thesis A.3), the Mindlin-Deresiewicz contacts batched into
-// vector lanes (MdBatch, contact/pair_force.hpp) and the others evaluated at
-// once; each open contact's history in its entry of the pair list's store of
+// contact laws (thesis A.3), the Mindlin-Deresiewicz and no-slip contacts
+// batched into vector lanes (MdBatch, contact/pair_force.hpp) and the others
+// evaluated at once; each open contact's history in its entry of the pair list's store of
 // open contacts (state/pair_list.hpp). Each force is added to the particles'
 // sums as soon as it is known: to both when they share a force block, else
 // to the owner, the partner's share left in the entry's output for the
@@ -166,8 +166,8 @@ void finish_batch(PairLoop& loop) {
 // slot names no contact joins `pending` (given: the first pass), and is
 // evaluated once open_pending has given it an entry. The laws are
 // dispatched on the pair's ids (contact/law_registry.hpp); those that run
-// in lanes (Mindlin-Deresiewicz) are queued and evaluated kLanes at a time
-// (contact/pair_force.hpp), the others at once. Rolling: some pair of the
+// in lanes (Mindlin-Deresiewicz, the no-slip spring) are queued and
+// evaluated kLanes at a time (contact/pair_force.hpp), the others at once. Rolling: some pair of the
 // model resists rolling (without, the loop has no rolling code at all).
 template <bool Rolling>
 [[gnu::always_inline]] inline void pair_slot(PairLoop& loop, const PairOwner& o, int64_t sl,
@@ -230,7 +230,13 @@ template <bool Rolling>
   // others take the generic path, out of line, after the batch before them.
   with_law<TangentialLaws>(
       pp.laws.tangential, [&]<class TL>() __attribute__((always_inline)) {
-        if constexpr (TL::lanes) {
+        if constexpr (TL::lane_kernel != LaneKernel::none) {
+          // A batch holds one kernel's lanes: another's are evaluated first
+          // (the sums stay in slot order).
+          if (batch.kernel != TL::lane_kernel) {
+            if (batch.count > 0) finish_batch<Rolling>(loop);
+            batch.kernel = TL::lane_kernel;
+          }
           with_law<NormalLaws>(
               pp.laws.normal, [&]<class NL>() __attribute__((always_inline)) {
                 if (!contact_holds<NL>(pp, geo, h)) {

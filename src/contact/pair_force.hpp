@@ -2,8 +2,8 @@
 // contact force (thesis A.3, A.6). The law pair is a template parameter so
 // the pair loop has no virtual call; contact_force() dispatches once per
 // contact on the pair's law ids (contact/law_registry.hpp) between the
-// instantiations. Mindlin-Deresiewicz contacts can also be queued into an
-// MdBatch and evaluated several at once in vector lanes.
+// instantiations. Mindlin-Deresiewicz and no-slip contacts can also be
+// queued into an MdBatch and evaluated several at once in vector lanes.
 #pragma once
 #include <cmath>
 
@@ -13,11 +13,13 @@
 
 namespace drumdem {
 
-// Up to kLanes Mindlin-Deresiewicz contacts (dry, or Thornton's 1991
-// adhesive form with the pull-off of their normal step) queued by the pair
-// loop after their normal step, stored lane by lane as the kernel reads them;
-// those that resist rolling also with their rolling law's input (add_rolling),
-// evaluated in the same lanes (rolling_torque_of).
+// Up to kLanes contacts of one tangential lane kernel (`kernel`):
+// Mindlin-Deresiewicz (dry, or Thornton's 1991 adhesive form with the
+// pull-off of their normal step) or the no-slip spring, queued by the pair
+// loop after their normal step, stored lane by lane as the kernel reads them
+// (the no-slip kernel reads the spring from Tx..Tz and ignores the scheme's
+// bookkeeping); those that resist rolling also with their rolling law's input
+// (add_rolling), evaluated in the same lanes (rolling_torque_of).
 struct MdBatch {
   enum Field {
     nx,
@@ -74,6 +76,7 @@ struct MdBatch {
   PairOutput* output[kLanes];
   int count = 0;
   uint32_t rolling_lanes = 0;  // bit k: lane k resists rolling
+  LaneKernel kernel = LaneKernel::mindlin_deresiewicz;  // the tangential law's kernel of every lane
 
   void add(const PairParams& p, ContactHistory& h, PairOutput& out, Vec3 n, Vec3 relative_velocity,
            double effective_mass, const NormalStep& ns) {
@@ -130,6 +133,11 @@ struct MdBatch {
   }
 };
 
+// The lane kernel of a pair's tangential law (none: one contact at a time).
+inline LaneKernel lane_kernel_of(const PairParams& p) {
+  return with_law<TangentialLaws>(p.laws.tangential, []<class TL>() { return TL::lane_kernel; });
+}
+
 // The batch's contacts as D: all lanes (D = Lanes, at(f) = in[f]) or one
 // (D = double, at(f) = in[f][k]). Updates md and gives the total force on
 // body 1 and the moment -n x T_total.
@@ -170,9 +178,49 @@ template <class D, class Get, class GetRolling>
   return rolling_torque_of<D>(roll(R::rolling_law), in, dt, spring);
 }
 
+// The batch's no-slip contacts as D (all lanes or one, as in
+// md_batch_contacts): their springs and sliding flags, the total force on
+// body 1 and the moment -n x T_total.
+template <class D, class Get>
+[[gnu::always_inline]] inline void no_slip_batch_contacts(Get at, double dt, V3<D>& spring, D& sliding, V3<D>& force,
+                                                          V3<D>& moment) {
+  using F = MdBatch::Field;
+  const V3<D> n{at(F::nx), at(F::ny), at(F::nz)};
+  spring = {at(F::Tx), at(F::Ty), at(F::Tz)};
+  V3<D> tangential;
+  D normal_total;
+  no_slip_contact<D>(n, {at(F::vx), at(F::vy), at(F::vz)}, at(F::mass), at(F::force), at(F::radius), at(F::modulus),
+                     at(F::shear), at(F::friction), at(F::damping), at(F::ratio), dt, spring, sliding, force,
+                     tangential, normal_total);
+  moment = {tangential.y * n.z - tangential.z * n.y, tangential.z * n.x - tangential.x * n.z,
+            tangential.x * n.y - tangential.y * n.x};
+}
+inline void store_no_slip(double sx, double sy, double sz, double sliding, ContactHistory& h) {
+  h.tangential[0] = sx;
+  h.tangential[1] = sy;
+  h.tangential[2] = sz;
+  h.sliding = static_cast<int32_t>(sliding);
+}
+
+// A full batch of no-slip contacts, all lanes at once.
+inline void no_slip_contact_batch(const MdBatch& b, double dt) {
+  V3<Lanes> spring, force, moment;
+  Lanes sliding;
+  no_slip_batch_contacts<Lanes>([&](int f) { return b.in[f]; }, dt, spring, sliding, force, moment);
+  for (int k = 0; k < kLanes; ++k) {
+    store_no_slip(spring.x[k], spring.y[k], spring.z[k], sliding[k], *b.history[k]);
+    b.output[k]->force = {force.x[k], force.y[k], force.z[k]};
+    b.output[k]->moment = {moment.x[k], moment.y[k], moment.z[k]};
+  }
+}
+
 // Evaluates a full batch, all lanes at once, into the contacts' histories
 // and outputs (the rolling lanes: rolling_contact_batch).
 inline void md_contact_batch(const MdBatch& b, double dt) {
+  if (b.kernel == LaneKernel::no_slip) {
+    no_slip_contact_batch(b, dt);
+    return;
+  }
   MdState<Lanes> md;
   V3<Lanes> force, moment;
   md_batch_contacts<Lanes>([&](int f) { return b.in[f]; }, dt, md, force, moment);
@@ -187,8 +235,17 @@ inline void md_contact_batch(const MdBatch& b, double dt) {
 
 // Lane k alone (a batch left short): the same bits as in a full batch.
 inline void md_contact_lane(const MdBatch& b, int k, double dt) {
-  MdState<double> md;
   V3<double> force, moment;
+  if (b.kernel == LaneKernel::no_slip) {
+    V3<double> spring;
+    double sliding;
+    no_slip_batch_contacts<double>([&](int f) { return b.in[f][k]; }, dt, spring, sliding, force, moment);
+    store_no_slip(spring.x, spring.y, spring.z, sliding, *b.history[k]);
+    b.output[k]->force = {force.x, force.y, force.z};
+    b.output[k]->moment = {moment.x, moment.y, moment.z};
+    return;
+  }
+  MdState<double> md;
   md_batch_contacts<double>([&](int f) { return b.in[f][k]; }, dt, md, force, moment);
   store(md, *b.history[k]);
   b.output[k]->force = {force.x, force.y, force.z};

@@ -9,10 +9,11 @@
 //
 // Each law is a struct with its declaration (contact/law_info.hpp) and
 // compose(), which joins it to the normal step and the dashpot for one
-// contact; Mindlin-Deresiewicz is also evaluated in lanes (MdBatch,
-// contact/pair_force.hpp).
+// contact; Mindlin-Deresiewicz and the no-slip spring are also evaluated in
+// lanes (MdBatch, contact/pair_force.hpp).
 #pragma once
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "contact/dashpot.hpp"
@@ -23,6 +24,10 @@
 #include "state/contact_history.hpp"
 
 namespace drumdem {
+
+// Which lane kernel evaluates a tangential law's contacts in the pair loop
+// (MdBatch, contact/pair_force.hpp); none: one contact at a time.
+enum class LaneKernel : uint8_t { none, mindlin_deresiewicz, no_slip };
 
 // Rotate a stored in-plane vector into the current contact plane, keeping its
 // magnitude (thesis decision 4): drop the normal component, restore the length.
@@ -277,14 +282,45 @@ template <class D>
   force = (-normal_total) * n - tangential;
 }
 
-// Linear "no-slip" Mindlin spring k_t = 8 G* a, incremental, as in the
-// LIGGGHTS/EDEM Hertz-Mindlin model; the Coulomb caps (on the spring, and on
-// the elastic plus damping force) are applied by the caller.
-inline Vec3 mindlin_no_slip(Vec3 n, Vec3 displacement, double stiffness, ContactHistory& h) {
-  Vec3 T = rotate_into_plane({h.tangential[0], h.tangential[1], h.tangential[2]}, n);
-  T += stiffness * displacement;
-  h.tangential[0] = T.x; h.tangential[1] = T.y; h.tangential[2] = T.z;
-  return T;
+// The linear "no-slip" Mindlin spring k_t = 8 G* a, incremental, as in the
+// LIGGGHTS/EDEM Hertz-Mindlin model, of one contact (D = double) or several
+// (D = Lanes), after the normal step. The spring is rotated into the contact
+// plane, loaded by this step's displacement and capped at mu |N|: beyond it
+// the contact slides and the spring keeps its capped elastic part. Storing
+// the capped total less the dashpot instead (as LIGGGHTS and LAMMPS do)
+// turns the spring against the slip once the dashpot exceeds mu N, as it
+// does when N fades at the end of a damped contact: friction then drives
+// the slip. The elastic plus damping force is capped at mu |N| too.
+// spring: the stored spring in, the new one out; sliding: 1 where either
+// cap acted. Sets the total force on body 1, the total tangential force on
+// body 2 and the total normal force.
+template <class D>
+[[gnu::always_inline]] inline void no_slip_contact(V3<D> n, V3<D> relative_velocity, D effective_mass, D normal_force,
+                                                   D contact_radius, D modulus, D shear_modulus, D friction,
+                                                   D damping_ratio, D stiffness_ratio_sqrt, double dt, V3<D>& spring,
+                                                   D& sliding, V3<D>& force, V3<D>& tangential, D& normal_total) {
+  const D one = lanes_of<D>(1.0), zero{};
+  const D approach_rate = dot(relative_velocity, n);  // > 0 approaching (thesis decision 2)
+  const V3<D> slip_rate = relative_velocity - approach_rate * n;
+  const D normal_dashpot_coefficient = normal_dashpot(damping_ratio, effective_mass, modulus, contact_radius);
+  normal_total = normal_force + normal_dashpot_coefficient * approach_rate;
+  const D stiffness = 8.0 * shear_modulus * contact_radius;  // Mindlin k_t = 8 G* a
+  const D limit = friction * lane_abs(normal_force);
+  V3<D> elastic = rotate_into_plane(spring, n) + stiffness * (lanes_of<D>(dt) * slip_rate);
+  const D e2 = dot(elastic, elastic);
+  const auto spring_capped = e2 > limit * limit;
+  if (any_of(spring_capped))
+    elastic = select(spring_capped, (limit / lane_sqrt(select(spring_capped, e2, one))) * elastic, elastic);
+  spring = elastic;
+  // sqrt(m* k_t) = sqrt(m* k_n) sqrt(k_t / k_n)
+  const V3<D> dashpot = (normal_dashpot_coefficient * stiffness_ratio_sqrt) * slip_rate;
+  tangential = elastic + dashpot;
+  const D mag2 = dot(tangential, tangential);
+  const auto total_capped = mag2 > limit * limit;
+  if (any_of(total_capped))
+    tangential = select(total_capped, (limit / lane_sqrt(select(total_capped, mag2, one))) * tangential, tangential);
+  sliding = select(spring_capped | total_capped, one, zero);  // the spring or the whole force at mu N
+  force = (-normal_total) * n - tangential;
 }
 
 inline constexpr ParamSpec friction_param[] = {
@@ -295,7 +331,8 @@ struct MindlinDeresiewicz {
   static constexpr LawInfo info{LawSlot::tangential, "mindlin_deresiewicz",
                                 "Mindlin & Deresiewicz (1953) by Thornton's incremental scheme, thesis A.10-A.12",
                                 friction_param, 72, false, false, true};
-  static constexpr bool lanes = true;  // the pair loop evaluates it kLanes contacts at a time (MdBatch)
+  // The pair loop evaluates it kLanes contacts at a time (MdBatch).
+  static constexpr LaneKernel lane_kernel = LaneKernel::mindlin_deresiewicz;
   static ContactForce compose(const PairParams& p, const ContactGeometry& g, const NormalStep& ns, double dt,
                               ContactHistory& h) {
     const Vec3 n = g.normal;
@@ -328,7 +365,7 @@ struct ThorntonAdhesive {
                                 false,
                                 true,
                                 false};
-  static constexpr bool lanes = true;
+  static constexpr LaneKernel lane_kernel = LaneKernel::mindlin_deresiewicz;
   static ContactForce compose(const PairParams& p, const ContactGeometry& g, const NormalStep& ns, double dt,
                               ContactHistory& h) {
     return MindlinDeresiewicz::compose(p, g, ns, dt, h);  // N_c comes with the normal step
@@ -339,45 +376,31 @@ struct MindlinNoSlip {
   static constexpr LawInfo info{LawSlot::tangential, "mindlin_no_slip",
                                 "linear spring 8 G* a with a Coulomb cap (the LIGGGHTS/EDEM Hertz-Mindlin)",
                                 friction_param, 28, false, false, true};
-  static constexpr bool lanes = false;
+  static constexpr LaneKernel lane_kernel = LaneKernel::no_slip;  // in lanes too (MdBatch)
   // History: tangential (the spring), sliding.
   static ContactForce compose(const PairParams& p, const ContactGeometry& g, const NormalStep& ns, double dt,
                               ContactHistory& h) {
-    const Vec3 n = g.normal;
-    const double a = ns.contact_radius;
-    const double approach_rate = dot(g.relative_velocity, n);  // > 0 approaching (thesis decision 2)
-    const Vec3 slip_rate = g.relative_velocity - approach_rate * n;
-    const double normal_dashpot_coefficient =
-        normal_dashpot(p.damping_ratio, g.effective_mass, p.effective_modulus, a);
-    const double normal_total = ns.force + normal_dashpot_coefficient * approach_rate;
-    const double stiffness = 8.0 * p.effective_shear_modulus * a;  // Mindlin k_t = 8 G* a
-    const double limit = p.friction * std::fabs(ns.force);
-    // The spring holds at most mu N (Coulomb): beyond it the contact slides
-    // and the spring keeps its capped elastic part. Storing the capped total
-    // less the dashpot instead (as LIGGGHTS and LAMMPS do) turns the spring
-    // against the slip once the dashpot exceeds mu N, as it does when N
-    // fades at the end of a damped contact: friction then drives the slip.
-    Vec3 elastic = mindlin_no_slip(n, dt * slip_rate, stiffness, h);
-    const double e2 = dot(elastic, elastic);
-    const bool spring_capped = e2 > limit * limit;
-    if (spring_capped) {
-      elastic = (limit / std::sqrt(e2)) * elastic;
-      h.tangential[0] = elastic.x; h.tangential[1] = elastic.y; h.tangential[2] = elastic.z;
-    }
-    const Vec3 dashpot = (normal_dashpot_coefficient * p.stiffness_ratio_sqrt) * slip_rate;  // sqrt(m* k_t)
-    Vec3 tangential = elastic + dashpot;
-    const double mag2 = dot(tangential, tangential);
-    const bool total_capped = mag2 > limit * limit;
-    if (total_capped) tangential = (limit / std::sqrt(mag2)) * tangential;
-    h.sliding = spring_capped || total_capped;  // sliding: the spring or the whole force at mu N
-    return {-normal_total * n - tangential, tangential, normal_total, a, true, {}};
+    const Vec3 n = g.normal, v = g.relative_velocity;
+    V3<double> spring{h.tangential[0], h.tangential[1], h.tangential[2]}, force, tangential;
+    double sliding, normal_total;
+    no_slip_contact<double>({n.x, n.y, n.z}, {v.x, v.y, v.z}, g.effective_mass, ns.force, ns.contact_radius,
+                            p.effective_modulus, p.effective_shear_modulus, p.friction, p.damping_ratio,
+                            p.stiffness_ratio_sqrt, dt, spring, sliding, force, tangential, normal_total);
+    h.tangential[0] = spring.x; h.tangential[1] = spring.y; h.tangential[2] = spring.z;
+    h.sliding = static_cast<int32_t>(sliding);
+    return {{force.x, force.y, force.z},
+            {tangential.x, tangential.y, tangential.z},
+            normal_total,
+            ns.contact_radius,
+            true,
+            {}};
   }
 };
 
 // Frictionless: the normal force and its dashpot only.
 struct NoTangential {
   static constexpr LawInfo info{LawSlot::tangential, "none", "frictionless", {}, 0};
-  static constexpr bool lanes = false;
+  static constexpr LaneKernel lane_kernel = LaneKernel::none;
   static ContactForce compose(const PairParams& p, const ContactGeometry& g, const NormalStep& ns, double,
                               ContactHistory&) {
     const Vec3 n = g.normal;

@@ -47,6 +47,30 @@ TEST(Lanes, MindlinDeresiewiczGroupsSameBitsAsOneAtATime) {
   EXPECT_GT(reversed, 1000);
 }
 
+// The no-slip spring (Hertz with it: LAMMPS's and EDEM's Hertz-Mindlin) in
+// the same lanes, two materials, stuck and sliding contacts: the same bits in
+// lanes, one lane at a time and through the one-contact form.
+TEST(Lanes, NoSlipGroupsSameBitsAsOneAtATime) {
+  const Material glass{"glass", 70e9, 0.25, 2500}, steel{"steel", 210e9, 0.3, 7800};
+  test::LaneDrive d;
+  d.params = {make_pair_params(glass, glass, laws_of<Hertz, MindlinNoSlip>, 0.35, 0.1, 0.0),
+              make_pair_params(glass, steel, laws_of<Hertz, MindlinNoSlip>, 0.8, 0.3, 0.0)};
+  ASSERT_EQ(lane_kernel_of(d.params[0]), LaneKernel::no_slip);
+  d.contacts = 64;
+  d.fast_slip_speed = 5.0;
+  d.first_overlap = [](int c) { return 1e-7 * (1.0 + c % 5); };
+  d.walk = [](const PairParams&, double overlap, double u) { return std::max(1e-9, overlap * (1.0 + 0.05 * u)); };
+  int slid = 0, stuck = 0;
+  test::drive_lanes_against_one_at_a_time(d, 13, [&](int, const ContactHistory& h) {
+    (h.sliding ? slid : stuck) += 1;
+    ASSERT_EQ(h.path, 0);  // the no-slip kernel leaves Mindlin-Deresiewicz's bookkeeping alone
+    ASSERT_EQ(h.direction[0], 0.0);
+  });
+  // The drive visited sliding and sticking contacts.
+  EXPECT_GT(slid, 1000);
+  EXPECT_GT(stuck, 1000);
+}
+
 // Rolling resistance in the same lanes: contacts of all four rolling laws
 // (none, constant torque, viscous, EPSD) mixed in each batch, spun back and
 // forth so that EPSD springs load, reverse and reach their cap: every lane's
