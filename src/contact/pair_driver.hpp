@@ -1,8 +1,8 @@
 // The pair driver: every listed pair of a thread's particles through its
 // contact laws (thesis A.3), the Mindlin-Deresiewicz and no-slip contacts
 // batched into vector lanes (MdBatch, contact/pair_force.hpp) and the others
-// evaluated at once; each open contact's history in its entry of the pair list's store of
-// open contacts (state/pair_list.hpp). Each force is added to the particles'
+// evaluated at once; each open contact's history in its entry of the pair
+// list's store of open contacts (state/pair_list.hpp). Each force is added to the particles'
 // sums as soon as it is known: to both when they share a force block, else
 // to the owner, the partner's share left in the entry's output for the
 // gather. The step (sim/step.cpp) calls it on each thread's range of whole
@@ -167,8 +167,9 @@ void finish_batch(PairLoop& loop) {
 // evaluated once open_pending has given it an entry. The laws are
 // dispatched on the pair's ids (contact/law_registry.hpp); those that run
 // in lanes (Mindlin-Deresiewicz, the no-slip spring) are queued and
-// evaluated kLanes at a time (contact/pair_force.hpp), the others at once. Rolling: some pair of the
-// model resists rolling (without, the loop has no rolling code at all).
+// evaluated kLanes at a time (contact/pair_force.hpp), the others at once.
+// Rolling: some pair of the model resists rolling (without, the loop has no
+// rolling code at all).
 template <bool Rolling>
 [[gnu::always_inline]] inline void pair_slot(PairLoop& loop, const PairOwner& o, int64_t sl,
                                              std::vector<PairList::Pending>* pending) {

@@ -76,7 +76,8 @@ struct MdBatch {
   PairOutput* output[kLanes];
   int count = 0;
   uint32_t rolling_lanes = 0;  // bit k: lane k resists rolling
-  LaneKernel kernel = LaneKernel::mindlin_deresiewicz;  // the tangential law's kernel of every lane
+  // The tangential law's kernel of every lane.
+  LaneKernel kernel = LaneKernel::mindlin_deresiewicz;
 
   void add(const PairParams& p, ContactHistory& h, PairOutput& out, Vec3 n, Vec3 relative_velocity,
            double effective_mass, const NormalStep& ns) {
@@ -138,6 +139,13 @@ inline LaneKernel lane_kernel_of(const PairParams& p) {
   return with_law<TangentialLaws>(p.laws.tangential, []<class TL>() { return TL::lane_kernel; });
 }
 
+// The moment -n x T of a tangential force T on body 2, as the lanes form it.
+template <class D>
+[[gnu::always_inline]] inline V3<D> moment_of(V3<D> tangential, V3<D> n) {
+  return {tangential.y * n.z - tangential.z * n.y, tangential.z * n.x - tangential.x * n.z,
+          tangential.x * n.y - tangential.y * n.x};
+}
+
 // The batch's contacts as D: all lanes (D = Lanes, at(f) = in[f]) or one
 // (D = double, at(f) = in[f][k]). Updates md and gives the total force on
 // body 1 and the moment -n x T_total.
@@ -153,8 +161,7 @@ template <class D, class Get>
   md_contact<D>(n, {at(F::vx), at(F::vy), at(F::vz)}, at(F::mass), at(F::force), at(F::increment), at(F::pull_off),
                 at(F::radius), at(F::modulus), at(F::shear), at(F::friction), at(F::damping), at(F::ratio), dt, md,
                 force, tangential, normal_total);
-  moment = {tangential.y * n.z - tangential.z * n.y, tangential.z * n.x - tangential.x * n.z,
-            tangential.x * n.y - tangential.y * n.x};
+  moment = moment_of(tangential, n);
 }
 
 // The rolling torque of the batch's contacts as D (all lanes or one, as in
@@ -192,8 +199,7 @@ template <class D, class Get>
   no_slip_contact<D>(n, {at(F::vx), at(F::vy), at(F::vz)}, at(F::mass), at(F::force), at(F::radius), at(F::modulus),
                      at(F::shear), at(F::friction), at(F::damping), at(F::ratio), dt, spring, sliding, force,
                      tangential, normal_total);
-  moment = {tangential.y * n.z - tangential.z * n.y, tangential.z * n.x - tangential.x * n.z,
-            tangential.x * n.y - tangential.y * n.x};
+  moment = moment_of(tangential, n);
 }
 inline void store_no_slip(double sx, double sy, double sz, double sliding, ContactHistory& h) {
   h.tangential[0] = sx;
