@@ -169,8 +169,10 @@ void finish_batch(PairLoop& loop) {
 // in lanes (Mindlin-Deresiewicz, the no-slip spring) are queued and
 // evaluated kLanes at a time (contact/pair_force.hpp), the others at once.
 // Rolling: some pair of the model resists rolling (without, the loop has no
-// rolling code at all).
-template <bool Rolling>
+// rolling code at all). NoSlipLanes: some pair has the no-slip spring, whose
+// contacts then run in lanes too; without, the loop has no code that checks
+// a batch's kernel (that check alone made the 2D step 12 % slower).
+template <bool Rolling, bool NoSlipLanes>
 [[gnu::always_inline]] inline void pair_slot(PairLoop& loop, const PairOwner& o, int64_t sl,
                                              std::vector<PairList::Pending>* pending) {
   const Model& model = loop.model;
@@ -231,12 +233,16 @@ template <bool Rolling>
   // others take the generic path, out of line, after the batch before them.
   with_law<TangentialLaws>(
       pp.laws.tangential, [&]<class TL>() __attribute__((always_inline)) {
-        if constexpr (TL::lane_kernel != LaneKernel::none) {
+        constexpr bool lanes = TL::lane_kernel == LaneKernel::mindlin_deresiewicz ||
+                               (NoSlipLanes && TL::lane_kernel == LaneKernel::no_slip);
+        if constexpr (lanes) {
           // A batch holds one kernel's lanes: another's are evaluated first
           // (the sums stay in slot order).
-          if (batch.kernel != TL::lane_kernel) {
-            if (batch.count > 0) finish_batch<Rolling>(loop);
-            batch.kernel = TL::lane_kernel;
+          if constexpr (NoSlipLanes) {
+            if (batch.kernel != TL::lane_kernel) {
+              if (batch.count > 0) finish_batch<Rolling>(loop);
+              batch.kernel = TL::lane_kernel;
+            }
           }
           with_law<NormalLaws>(
               pp.laws.normal, [&]<class NL>() __attribute__((always_inline)) {
@@ -274,7 +280,7 @@ template <bool Rolling>
 // The pair contacts of particles [lo, hi), whole force blocks: each block's
 // sums from zero, then every slot (i, j) of their half lists in slot order
 // (contacts that open join `pending`).
-template <bool Rolling>
+template <bool Rolling, bool NoSlipLanes>
 void pair_contacts(PairLoop& loop, int64_t lo, int64_t hi, std::vector<PairList::Pending>& pending) {
   const PairList& L = loop.L;
   const auto n = static_cast<int64_t>(loop.p.size());
@@ -284,7 +290,7 @@ void pair_contacts(PairLoop& loop, int64_t lo, int64_t hi, std::vector<PairList:
       for (int64_t k = i; k < loop.block_end; ++k) loop.p.set_force_torque(k, Vec3{}, Vec3{});
     }
     const PairOwner o = pair_owner(loop.p, L, i, loop.layer);
-    for (int64_t sl = L.start[i]; sl < L.start[i + 1]; ++sl) pair_slot<Rolling>(loop, o, sl, &pending);
+    for (int64_t sl = L.start[i]; sl < L.start[i + 1]; ++sl) pair_slot<Rolling, NoSlipLanes>(loop, o, sl, &pending);
   }
   finish_batch<Rolling>(loop);
 }
@@ -292,12 +298,12 @@ void pair_contacts(PairLoop& loop, int64_t lo, int64_t hi, std::vector<PairList:
 // The contacts that opened this step, now in the store (PairList::
 // open_pending), evaluated as every open one, into the sums after the
 // block's others.
-template <bool Rolling>
+template <bool Rolling, bool NoSlipLanes>
 void opened_pair_contacts(PairLoop& loop, const std::vector<PairList::Pending>& opened) {
   const auto n = static_cast<int64_t>(loop.p.size());
   for (const PairList::Pending& e : opened) {
     loop.block_end = loop.L.block_end(e.particle, n);
-    pair_slot<Rolling>(loop, pair_owner(loop.p, loop.L, e.particle, loop.layer), e.slot, nullptr);
+    pair_slot<Rolling, NoSlipLanes>(loop, pair_owner(loop.p, loop.L, e.particle, loop.layer), e.slot, nullptr);
   }
   finish_batch<Rolling>(loop);
 }

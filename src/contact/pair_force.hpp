@@ -146,6 +146,13 @@ template <class D>
           tangential.x * n.y - tangential.y * n.x};
 }
 
+// Whether some pair of the model has a tangential law with this lane kernel.
+inline bool has_lane_kernel(const Model& model, LaneKernel kernel) {
+  for (const PairParams& p : model.pair_params)
+    if (lane_kernel_of(p) == kernel) return true;
+  return false;
+}
+
 // The batch's contacts as D: all lanes (D = Lanes, at(f) = in[f]) or one
 // (D = double, at(f) = in[f][k]). Updates md and gives the total force on
 // body 1 and the moment -n x T_total.

@@ -159,6 +159,7 @@ struct StepScene {
   const Drum* drum;  // null without a drum
   int64_t drum_slot_count;
   bool rolling;      // some pair resists rolling: without, the sums have no rolling code
+  bool no_slip_lanes;  // some pair has the no-slip spring: the pair loop batches it too
   bool layer;        // the drum has a wall layer of fixed beads (boundary/wall_layer.hpp)
   double half_skin;  // skin/2, m: a larger move since the build makes the list stale
 };
@@ -185,6 +186,7 @@ StepScene step_scene(const Model& model, State& s) {
       drum,
       drum ? drum_slots(*drum) : 0,
       has_rolling(model),
+      has_lane_kernel(model, LaneKernel::no_slip),
       drum && drum->wall_layer.size() > 0,
       0.5 * model.skin};
   if (k.layer) place_wall_layer(model, s.drum_angle, s.time, p);  // the beads as this stage's drum moves them
@@ -240,6 +242,17 @@ void rebuild_if_stale(const Model& model, State& s) {
   if (model.drum) assign_drum_slots(model, s);
 }
 
+// f<Rolling, NoSlipLanes>() for the scene's pair loop: with rolling code
+// only where some pair resists rolling, the no-slip spring in lanes only
+// where some pair has it.
+template <class F>
+void with_pair_path(const StepScene& k, F&& f) {
+  if (k.rolling)
+    k.no_slip_lanes ? f.template operator()<true, true>() : f.template operator()<true, false>();
+  else
+    k.no_slip_lanes ? f.template operator()<false, true>() : f.template operator()<false, false>();
+}
+
 // Pair forces (every thread of the region): the thread's particles block by
 // block, each open contact's force into its store entry and each particle's
 // sum over its own slots into its accumulators (contact/pair_driver.hpp);
@@ -250,18 +263,14 @@ void pair_forces(const StepScene& k, ParticleRange range, int64_t& deep) {
   PairLoop loop{k.model, k.image, k.dt, k.p, k.L, k.layer, deep, omp_get_thread_num(), 0, {}, {}, {}};
   std::vector<PairList::Pending>& opened = k.L.pending[omp_get_thread_num()];
   opened.clear();
-  if (k.rolling)
-    pair_contacts<true>(loop, range.first, range.last, opened);
-  else
-    pair_contacts<false>(loop, range.first, range.last, opened);
+  with_pair_path(k, [&]<bool Rolling, bool NoSlipLanes>() {
+    pair_contacts<Rolling, NoSlipLanes>(loop, range.first, range.last, opened);
+  });
 #pragma omp barrier
 #pragma omp single
   k.L.open_pending(omp_get_num_threads());
   if (opened.empty()) return;
-  if (k.rolling)
-    opened_pair_contacts<true>(loop, opened);
-  else
-    opened_pair_contacts<false>(loop, opened);
+  with_pair_path(k, [&]<bool Rolling, bool NoSlipLanes>() { opened_pair_contacts<Rolling, NoSlipLanes>(loop, opened); });
 }
 
 // Gather, particles [lo, hi): the contacts where i is the partner and the
