@@ -25,18 +25,27 @@ TEST(Lanes, CubeRootSameBitsAsScalar) {
   }
 }
 
-// Many contacts driven through loading, unloading, reloading, sliding and
-// reversal by random normal and tangential motion, with two materials:
-// groups of them evaluated in lanes match one-at-a-time, every step, bit for bit.
-TEST(Lanes, MindlinDeresiewiczGroupsSameBitsAsOneAtATime) {
+// 64 contacts of two material pairs, glass-glass (normal law glass_normal,
+// p_y 1.2e8 Pa where it yields) and glass-steel (Hertz), with `tangential`,
+// slipping at up to 5 m/s, their overlaps walking by up to 5 % a step.
+template <class Tangential, class GlassNormal>
+test::LaneDrive two_pair_drive() {
   const Material glass{"glass", 70e9, 0.25, 2500}, steel{"steel", 210e9, 0.3, 7800};
   test::LaneDrive d;
-  d.params = {make_pair_params(glass, glass, laws_of<Thornton1997, MindlinDeresiewicz>, 0.35, 0.1, 1.2e8),
-              make_pair_params(glass, steel, laws_of<Hertz, MindlinDeresiewicz>, 0.8, 0.3, 0.0)};
+  d.params = {make_pair_params(glass, glass, laws_of<GlassNormal, Tangential>, 0.35, 0.1, 1.2e8),
+              make_pair_params(glass, steel, laws_of<Hertz, Tangential>, 0.8, 0.3, 0.0)};
   d.contacts = 64;
   d.fast_slip_speed = 5.0;
   d.first_overlap = [](int c) { return 1e-7 * (1.0 + c % 5); };
   d.walk = [](const PairParams&, double overlap, double u) { return std::max(1e-9, overlap * (1.0 + 0.05 * u)); };
+  return d;
+}
+
+// Many contacts driven through loading, unloading, reloading, sliding and
+// reversal by random normal and tangential motion, with two materials:
+// groups of them evaluated in lanes match one-at-a-time, every step, bit for bit.
+TEST(Lanes, MindlinDeresiewiczGroupsSameBitsAsOneAtATime) {
+  const test::LaneDrive d = two_pair_drive<MindlinDeresiewicz, Thornton1997>();
   int slid = 0, reversed = 0;
   test::drive_lanes_against_one_at_a_time(d, 11, [&](int, const ContactHistory& h) {
     slid += h.sliding;
@@ -51,15 +60,8 @@ TEST(Lanes, MindlinDeresiewiczGroupsSameBitsAsOneAtATime) {
 // the same lanes, two materials, stuck and sliding contacts: the same bits in
 // lanes, one lane at a time and through the one-contact form.
 TEST(Lanes, NoSlipGroupsSameBitsAsOneAtATime) {
-  const Material glass{"glass", 70e9, 0.25, 2500}, steel{"steel", 210e9, 0.3, 7800};
-  test::LaneDrive d;
-  d.params = {make_pair_params(glass, glass, laws_of<Hertz, MindlinNoSlip>, 0.35, 0.1, 0.0),
-              make_pair_params(glass, steel, laws_of<Hertz, MindlinNoSlip>, 0.8, 0.3, 0.0)};
+  const test::LaneDrive d = two_pair_drive<MindlinNoSlip, Hertz>();
   ASSERT_EQ(lane_kernel_of(d.params[0]), LaneKernel::no_slip);
-  d.contacts = 64;
-  d.fast_slip_speed = 5.0;
-  d.first_overlap = [](int c) { return 1e-7 * (1.0 + c % 5); };
-  d.walk = [](const PairParams&, double overlap, double u) { return std::max(1e-9, overlap * (1.0 + 0.05 * u)); };
   int slid = 0, stuck = 0;
   test::drive_lanes_against_one_at_a_time(d, 13, [&](int, const ContactHistory& h) {
     (h.sliding ? slid : stuck) += 1;
