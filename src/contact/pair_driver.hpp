@@ -2,10 +2,10 @@
 // contact laws (thesis A.3), the Mindlin-Deresiewicz and no-slip contacts
 // batched into vector lanes (MdBatch, contact/pair_force.hpp) and the others
 // evaluated at once; each open contact's history in its entry of the pair
-// list's store of open contacts (state/pair_list.hpp). Each force is added to the particles'
-// sums as soon as it is known: to both when they share a force block, else
-// to the owner, the partner's share left in the entry's output for the
-// gather. The step (sim/step.cpp) calls it on each thread's range of whole
+// list's store of open contacts (state/pair_list.hpp). Each force is added
+// to the particles' sums as soon as it is known: to both when they share a
+// force block, else to the owner, the partner's share left in the entry's
+// output for the gather. The step (sim/step.cpp) calls it on each thread's range of whole
 // blocks; the driver owns the distance test, the contact frame, the
 // batching, the dispatch on each pair's law ids (contact/law_registry.hpp)
 // and the order of the sums.

@@ -208,12 +208,6 @@ template <class D, class Get>
                      tangential, normal_total);
   moment = moment_of(tangential, n);
 }
-inline void store_no_slip(double sx, double sy, double sz, double sliding, ContactHistory& h) {
-  h.tangential[0] = sx;
-  h.tangential[1] = sy;
-  h.tangential[2] = sz;
-  h.sliding = static_cast<int32_t>(sliding);
-}
 
 // A full batch of no-slip contacts, all lanes at once.
 inline void no_slip_contact_batch(const MdBatch& b, double dt) {

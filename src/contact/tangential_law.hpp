@@ -323,6 +323,14 @@ template <class D>
   force = (-normal_total) * n - tangential;
 }
 
+// The no-slip law's part of a contact's history: its spring and whether it slid.
+inline void store_no_slip(double sx, double sy, double sz, double sliding, ContactHistory& h) {
+  h.tangential[0] = sx;
+  h.tangential[1] = sy;
+  h.tangential[2] = sz;
+  h.sliding = static_cast<int32_t>(sliding);
+}
+
 inline constexpr ParamSpec friction_param[] = {
     {"friction", "-", "sliding friction coefficient mu", ParamRule::non_negative, true,
      [](PairParams& p, double v) { p.friction = v; }}};
@@ -386,8 +394,7 @@ struct MindlinNoSlip {
     no_slip_contact<double>({n.x, n.y, n.z}, {v.x, v.y, v.z}, g.effective_mass, ns.force, ns.contact_radius,
                             p.effective_modulus, p.effective_shear_modulus, p.friction, p.damping_ratio,
                             p.stiffness_ratio_sqrt, dt, spring, sliding, force, tangential, normal_total);
-    h.tangential[0] = spring.x; h.tangential[1] = spring.y; h.tangential[2] = spring.z;
-    h.sliding = static_cast<int32_t>(sliding);
+    store_no_slip(spring.x, spring.y, spring.z, sliding, h);
     return {{force.x, force.y, force.z},
             {tangential.x, tangential.y, tangential.z},
             normal_total,

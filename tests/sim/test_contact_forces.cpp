@@ -99,11 +99,12 @@ TEST(ContactForces, AreTheNextStepsForcesWithAdhesion) {
   expect_next_step_forces(b.model, b.state);
 }
 
-// Laws in and out of the lanes in one bed (every other particle of a second
-// material, its pairs with the first on the no-slip spring): the step sums
-// a batch's contacts lane by lane and the batch before a contact outside
-// the lanes, so every particle's sums keep slot order, within and between
-// force blocks, and the report agrees bit for bit.
+// Two lane kernels in one bed (every other particle of a second material,
+// its pairs with the first on the no-slip spring, the others on
+// Mindlin-Deresiewicz): the step sums a batch's contacts lane by lane and
+// evaluates a batch before a contact of the other kernel, so every
+// particle's sums keep slot order, within and between force blocks, and
+// the report (one contact at a time) agrees bit for bit.
 TEST(ContactForces, AreTheNextStepsForcesWithLawsInAndOutOfTheLanes) {
   test::ThreadLimit one(1);
   Bed b = test::periodic_gas();
