@@ -5,10 +5,11 @@
 // list's store of open contacts (state/pair_list.hpp). Each force is added
 // to the particles' sums as soon as it is known: to both when they share a
 // force block, else to the owner, the partner's share left in the entry's
-// output for the gather. The step (sim/step.cpp) calls it on each thread's range of whole
-// blocks; the driver owns the distance test, the contact frame, the
-// batching, the dispatch on each pair's law ids (contact/law_registry.hpp)
-// and the order of the sums.
+// output for the gather. The step (sim/step.cpp) calls it on each thread's
+// range of whole blocks; the driver owns the distance test (found ahead of
+// the laws where many slots are apart: separations_ahead), the contact
+// frame, the batching, the dispatch on each pair's law ids
+// (contact/law_registry.hpp) and the order of the sums.
 //
 // The order of the sums: every particle's force and torque start from zero
 // with its block, then take its block's contacts in slot order (those open
@@ -115,7 +116,74 @@ struct PairLoop {
   };
   Ends ends[kLanes];
   PairOutput local[kLanes];
+  // The slots of [.., ahead_end) that touch or hold an open contact,
+  // kept[cursor .. kept_count), with their separations, computed ahead of
+  // their laws (separations_ahead).
+  static constexpr int kAhead = 32;
+  int64_t ahead_end = 0;
+  int cursor = 0, kept_count = 0;
+  int64_t kept[kAhead] = {};
+  double sep_x[kAhead] = {}, sep_y[kAhead] = {}, sep_z[kAhead] = {}, sep_d2[kAhead] = {};
+  double sep_d[kAhead] = {}, sep_inv_d[kAhead] = {};
 };
+
+// The separation of a slot's pair, j - i folded to the nearest image, and
+// its square.
+struct Separation {
+  double dx, dy, dz, d2, d, inv_d;  // and d = |j - i|, 1/d
+};
+template <bool Distance = true>
+[[gnu::always_inline]] inline Separation separation(const PeriodicImage& image, const Particles& p, double x, double y,
+                                                    double z, int32_t j) {
+  Separation s{};
+  s.dx = image.fold(0, p.x[j] - x);
+  s.dy = image.fold(1, p.y[j] - y);
+  s.dz = image.fold(2, p.z[j] - z);
+  s.d2 = s.dx * s.dx + s.dy * s.dy + s.dz * s.dz;
+  if constexpr (Distance) {
+    s.d = std::sqrt(s.d2);
+    s.inv_d = 1.0 / s.d;
+  }
+  return s;
+}
+
+// The slots of [sl, end) (owner i's first, then the next owners') that
+// the laws must see, those that touch or hold an open contact, with their
+// separations, in one short loop without branches ahead of the laws: a
+// slot's own chain (its partner's position, the distance test, then the
+// laws) is too long for the processor to overlap one slot's with the
+// next's, and a third of the slots are apart, a branch it cannot predict.
+// The same operations as separation(), so the same bits.
+inline void separations_ahead(PairLoop& loop, int64_t i, int64_t sl, int64_t end) {
+  const PairList& L = loop.L;
+  const Particles& p = loop.p;
+  loop.ahead_end = end;
+  int k = 0;
+  while (L.start[i + 1] <= sl) ++i;
+  for (; sl < end; ++sl) {
+    // The owner moves on without a branch; a loop only past owners
+    // without slots.
+    i += static_cast<int64_t>(L.start[i + 1] <= sl);
+    while (L.start[i + 1] <= sl) ++i;
+    const int32_t j = L.partner[sl];
+    const Separation s = separation<false>(loop.image, p, p.x[i], p.y[i], p.z[i], j);
+    const double rsum = p.radius[i] + p.radius[j];
+    loop.kept[k] = sl;
+    loop.sep_x[k] = s.dx;
+    loop.sep_y[k] = s.dy;
+    loop.sep_z[k] = s.dz;
+    loop.sep_d2[k] = s.d2;
+    k += static_cast<int>((s.d2 < rsum * rsum) | (L.contact[sl] != 0));
+  }
+  // The kept slots' distances in a loop of their own, which the compiler
+  // evaluates kLanes at a time.
+  for (int q = 0; q < k; ++q) {
+    loop.sep_d[q] = std::sqrt(loop.sep_d2[q]);
+    loop.sep_inv_d[q] = 1.0 / loop.sep_d[q];
+  }
+  loop.cursor = 0;
+  loop.kept_count = k;
+}
 
 // The contact of pair (i, j) with force o, into the particles' sums: the
 // owner's, and the partner's when it shares the block (add_to_owner,
@@ -172,16 +240,16 @@ void finish_batch(PairLoop& loop) {
 // rolling code at all). NoSlipLanes: some pair has the no-slip spring, whose
 // contacts then run in lanes too; without, the loop has no code that checks
 // a batch's kernel (that check alone made the 2D step 12 % slower).
+// sep: the pair's separation (separation(), or separations_ahead()).
 template <bool Rolling, bool NoSlipLanes>
-[[gnu::always_inline]] inline void pair_slot(PairLoop& loop, const PairOwner& o, int64_t sl,
+[[gnu::always_inline]] inline void pair_slot(PairLoop& loop, const PairOwner& o, int64_t sl, const Separation& sep,
                                              std::vector<PairList::Pending>* pending) {
   const Model& model = loop.model;
   Particles& p = loop.p;
   PairList& L = loop.L;
   const int32_t j = L.partner[sl];
-  const double dx = loop.image.fold(0, p.x[j] - o.x), dy = loop.image.fold(1, p.y[j] - o.y),
-               dz = loop.image.fold(2, p.z[j] - o.z);
-  const double d2 = dx * dx + dy * dy + dz * dz, ri = o.radius, rj = p.radius[j], rsum = ri + rj;
+  const double dx = sep.dx, dy = sep.dy, dz = sep.dz;
+  const double d2 = sep.d2, ri = o.radius, rj = p.radius[j], rsum = ri + rj;
   const uint32_t c = L.contact[sl];
   const bool local = j < loop.block_end;  // j's sums are this block's: added at once
   // Where a contact between blocks leaves its force for the partner.
@@ -198,7 +266,7 @@ template <bool Rolling, bool NoSlipLanes>
       return;
     }
   }
-  const double d = std::sqrt(d2), inv_d = 1.0 / d;
+  const double d = sep.d, inv_d = sep.inv_d;
   if (d < (ri > rj ? ri : rj)) loop.deep = std::min(loop.deep, o.i);  // overlap beyond the smaller radius
   // A bead of the wall layer is part of the drum; two beads are one rigid body.
   const bool bead = loop.layer && (o.fixed || p.fixed(j));
@@ -277,22 +345,80 @@ template <bool Rolling, bool NoSlipLanes>
       });
 }
 
-// The pair contacts of particles [lo, hi), whole force blocks: each block's
-// sums from zero, then every slot (i, j) of their half lists in slot order
-// (contacts that open join `pending`).
+// A new force block at owner i (the first of [lo, ..) or past the last
+// block's end): its sums from zero.
+inline void start_block(PairLoop& loop, int64_t i, int64_t lo) {
+  if (i < loop.block_end && i != lo) return;
+  loop.block_end = loop.L.block_end(i, static_cast<int64_t>(loop.p.size()));
+  for (int64_t k = i; k < loop.block_end; ++k) loop.p.set_force_torque(k, Vec3{}, Vec3{});
+}
+
+// pair_contacts with the separations found ahead (separations_ahead): only
+// the slots that touch or hold an open contact reach pair_slot.
 template <bool Rolling, bool NoSlipLanes>
-void pair_contacts(PairLoop& loop, int64_t lo, int64_t hi, std::vector<PairList::Pending>& pending) {
+[[gnu::noinline]] void pair_contacts_ahead(PairLoop& loop, int64_t lo, int64_t hi,
+                                           std::vector<PairList::Pending>& pending) {
   const PairList& L = loop.L;
-  const auto n = static_cast<int64_t>(loop.p.size());
+  const int64_t slots_end = L.start[hi];
+  loop.ahead_end = L.start[lo];
+  loop.cursor = loop.kept_count = 0;
   for (int64_t i = lo; i < hi; ++i) {
-    if (i >= loop.block_end || i == lo) {  // a new block
-      loop.block_end = L.block_end(i, n);
-      for (int64_t k = i; k < loop.block_end; ++k) loop.p.set_force_torque(k, Vec3{}, Vec3{});
-    }
+    start_block(loop, i, lo);
     const PairOwner o = pair_owner(loop.p, L, i, loop.layer);
-    for (int64_t sl = L.start[i]; sl < L.start[i + 1]; ++sl) pair_slot<Rolling, NoSlipLanes>(loop, o, sl, &pending);
+    for (;;) {  // i's slots that touch or hold an open contact
+      if (loop.cursor == loop.kept_count) {
+        if (loop.ahead_end >= o.slots_end) break;
+        separations_ahead(loop, i, loop.ahead_end, std::min(loop.ahead_end + PairLoop::kAhead, slots_end));
+        continue;
+      }
+      const int k = loop.cursor;
+      const int64_t sl = loop.kept[k];
+      if (sl >= o.slots_end) break;
+      ++loop.cursor;
+      const Separation sep{loop.sep_x[k],  loop.sep_y[k], loop.sep_z[k],
+                           loop.sep_d2[k], loop.sep_d[k], loop.sep_inv_d[k]};
+      pair_slot<Rolling, NoSlipLanes>(loop, o, sl, sep, &pending);
+    }
   }
   finish_batch<Rolling>(loop);
+}
+
+// pair_contacts with each slot's separation found as it comes.
+template <bool Rolling, bool NoSlipLanes>
+[[gnu::noinline]] void pair_contacts_direct(PairLoop& loop, int64_t lo, int64_t hi,
+                                            std::vector<PairList::Pending>& pending) {
+  const PairList& L = loop.L;
+  for (int64_t i = lo; i < hi; ++i) {
+    start_block(loop, i, lo);
+    const PairOwner o = pair_owner(loop.p, L, i, loop.layer);
+    for (int64_t sl = L.start[i]; sl < o.slots_end; ++sl)
+      pair_slot<Rolling, NoSlipLanes>(loop, o, sl, separation(loop.image, loop.p, o.x, o.y, o.z, L.partner[sl]),
+                                      &pending);
+  }
+  finish_batch<Rolling>(loop);
+}
+
+// The pair contacts of particles [lo, hi), whole force blocks: each block's
+// sums from zero, then every slot (i, j) of their half lists in slot order
+// (contacts that open join `pending`). Looking ahead (look_ahead_pays) or
+// not, the same operations in the same order: the same bits.
+template <bool Rolling, bool NoSlipLanes>
+void pair_contacts(PairLoop& loop, int64_t lo, int64_t hi, std::vector<PairList::Pending>& pending, bool look_ahead) {
+  if (look_ahead)
+    pair_contacts_ahead<Rolling, NoSlipLanes>(loop, lo, hi, pending);
+  else
+    pair_contacts_direct<Rolling, NoSlipLanes>(loop, lo, hi, pending);
+}
+
+// Whether the pair loop should find the separations ahead: where a quarter
+// or more of the list's slots are apart. Their distance test is then a
+// branch the processor mispredicts often, and finding them ahead, without
+// a branch, pays for its second pass (a turning 3D bed, a third apart);
+// in a denser list (a 2D bed, a sixth apart) the second pass costs more
+// than it saves (docs/performance.md, "Slots apart found ahead").
+inline bool look_ahead_pays(const PairList& L) {
+  const size_t slots = L.partner.size();
+  return 4 * (slots - L.open_contacts()) >= slots;
 }
 
 // The contacts that opened this step, now in the store (PairList::
@@ -303,7 +429,9 @@ void opened_pair_contacts(PairLoop& loop, const std::vector<PairList::Pending>& 
   const auto n = static_cast<int64_t>(loop.p.size());
   for (const PairList::Pending& e : opened) {
     loop.block_end = loop.L.block_end(e.particle, n);
-    pair_slot<Rolling, NoSlipLanes>(loop, pair_owner(loop.p, loop.L, e.particle, loop.layer), e.slot, nullptr);
+    const PairOwner o = pair_owner(loop.p, loop.L, e.particle, loop.layer);
+    const Separation sep = separation(loop.image, loop.p, o.x, o.y, o.z, loop.L.partner[e.slot]);
+    pair_slot<Rolling, NoSlipLanes>(loop, o, e.slot, sep, nullptr);
   }
   finish_batch<Rolling>(loop);
 }

@@ -45,6 +45,11 @@ struct Model {
   // list build (neighbor/resort.hpp); 0: never. Off in a model built in
   // code; the scenario loader's default is [simulation] sort_interval's.
   int64_t sort_interval = 0;
+  // How the pair loop finds the slots that touch (contact/pair_driver.hpp):
+  // ahead of their laws, or as it comes to them; by default the faster for
+  // the list (look_ahead_pays). The same bits either way.
+  enum class PairPath { automatic, look_ahead, direct };
+  PairPath pair_path = PairPath::automatic;
 
   const PairParams& pair(int material_a, int material_b) const {
     return pair_params[static_cast<size_t>(material_a) * materials.size() + static_cast<size_t>(material_b)];

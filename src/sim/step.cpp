@@ -236,10 +236,12 @@ StepCoefficients step_coefficients(const StepScene& k) {
 // contacts' histories) and the particles it finds near the drum get their
 // drum-history slots (sim/drum_slots.hpp). Between builds the list holds
 // every pair that can touch, and only particles with a slot can reach the drum.
-void rebuild_if_stale(const Model& model, State& s) {
-  if (!s.pair_list_stale) return;
+// True if it rebuilt.
+bool rebuild_if_stale(const Model& model, State& s) {
+  if (!s.pair_list_stale) return false;
   build_pair_list(model, s.particles, s.pairs);
   if (model.drum) assign_drum_slots(model, s);
+  return true;
 }
 
 // f<Rolling, NoSlipLanes>() for the scene's pair loop: with rolling code
@@ -259,12 +261,12 @@ void with_pair_path(const StepScene& k, F&& f) {
 // the pairs that start touching wait for their entries (one thread gives
 // them all, in slot order, once every thread is done), then each thread
 // evaluates its own. No entry is written by two threads: no atomics.
-void pair_forces(const StepScene& k, ParticleRange range, int64_t& deep) {
+void pair_forces(const StepScene& k, ParticleRange range, int64_t& deep, bool look_ahead) {
   PairLoop loop{k.model, k.image, k.dt, k.p, k.L, k.layer, deep, omp_get_thread_num(), 0, {}, {}, {}};
   std::vector<PairList::Pending>& opened = k.L.pending[omp_get_thread_num()];
   opened.clear();
   with_pair_path(k, [&]<bool Rolling, bool NoSlipLanes>() {
-    pair_contacts<Rolling, NoSlipLanes>(loop, range.first, range.last, opened);
+    pair_contacts<Rolling, NoSlipLanes>(loop, range.first, range.last, opened, look_ahead);
   });
 #pragma omp barrier
 #pragma omp single
@@ -463,10 +465,13 @@ void advance(const Model& model, State& s, int64_t steps) {
   const int threads = threads_for(n);
   if (s.pairs.pending.size() < static_cast<size_t>(threads)) s.pairs.pending.resize(threads);
   if (s.pairs.closed.size() < static_cast<size_t>(threads)) s.pairs.closed.resize(threads);
+  bool look_ahead = false;  // the pair loop's path (look_ahead_pays), chosen again at each rebuild
   for (int64_t step = 0; step < steps; ++step) {
     const StepCoefficients c = step_coefficients(k);
     const double t0 = omp_get_wtime();
-    rebuild_if_stale(model, s);
+    if (rebuild_if_stale(model, s) || step == 0)
+      look_ahead = model.pair_path == Model::PairPath::automatic ? look_ahead_pays(s.pairs)
+                                                                 : model.pair_path == Model::PairPath::look_ahead;
     const double t1 = omp_get_wtime();
     s.timing.neighbours += t1 - t0;
     double max_move2 = 0.0;
@@ -478,7 +483,7 @@ void advance(const Model& model, State& s, int64_t steps) {
 #pragma omp parallel num_threads(threads) reduction(max : max_move2) reduction(min : bad, deep)
     {
       const ParticleRange range = thread_range(k.L, n, omp_get_thread_num(), omp_get_num_threads());
-      pair_forces(k, range, deep);
+      pair_forces(k, range, deep, look_ahead);
 #pragma omp barrier
       if (k.layer) wall_layer_loads(k);
 #pragma omp master

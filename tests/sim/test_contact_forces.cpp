@@ -3,9 +3,11 @@
 // on the drum), also when the pair list is stale; reporting changes nothing.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 
+#include "contact/pair_driver.hpp"
 #include "sim/contact_forces.hpp"
 #include "sim/step.hpp"
 #include "support/beds.hpp"
@@ -126,6 +128,61 @@ TEST(ContactForces, AreTheNextStepsForcesWithLawsInAndOutOfTheLanes) {
     mixed += b.state.particles.material[c.i] != b.state.particles.material[c.j];
   ASSERT_GT(mixed, 5);
   expect_next_step_forces(m, b.state);
+}
+
+// The pair loop finds the slots that touch a few dozen at a time ahead of
+// their laws (contact/pair_driver.hpp): an owner whose slots span several
+// such runs, among owners with few, gets every contact, in slot order.
+TEST(ContactForces, AreTheNextStepsForcesOfAParticleWithManySlots) {
+  test::ThreadLimit one(1);
+  Bed b = test::boulder_in_grains();
+  advance(b.model, b.state, 5);
+  const PairList& L = b.state.pairs;
+  int64_t most = 0;
+  for (size_t i = 0; i + 1 < L.start.size(); ++i) most = std::max(most, L.start[i + 1] - L.start[i]);
+  ASSERT_GT(most, 2 * PairLoop::kAhead);
+  ASSERT_GT(contact_forces(b.model, b.state).pairs.size(), 100u);
+  expect_next_step_forces(b.model, b.state);
+}
+
+// The pair loop's two paths (slots found ahead of their laws, or as it
+// comes to them) give the same bits, whichever the automatic choice would
+// take: a periodic gas, a 2D drum bed with Thornton's laws, the boulder.
+void expect_pair_paths_agree(Bed b, int64_t steps) {
+  test::ThreadLimit two(2);
+  Bed direct = b;
+  b.model.pair_path = Model::PairPath::look_ahead;
+  direct.model.pair_path = Model::PairPath::direct;
+  advance(b.model, b.state, steps);
+  advance(direct.model, direct.state, steps);
+  const Particles &p = b.state.particles, &q = direct.state.particles;
+  ASSERT_EQ(p.size(), q.size());
+  const auto same = [](Vec3 a, Vec3 c) { return a.x == c.x && a.y == c.y && a.z == c.z; };
+  for (size_t i = 0; i < p.size(); ++i) {
+    EXPECT_TRUE(same(p.position(i), q.position(i))) << "particle " << i;
+    EXPECT_TRUE(same(p.velocity(i), q.velocity(i))) << "particle " << i;
+    EXPECT_TRUE(same(p.spin(i), q.spin(i))) << "particle " << i;
+    EXPECT_TRUE(same(p.force(i), q.force(i)) && same(p.torque(i), q.torque(i))) << "particle " << i;
+  }
+  EXPECT_EQ(b.state.pairs.open_contacts(), direct.state.pairs.open_contacts());
+  EXPECT_GT(b.state.pairs.open_contacts(), 20u);
+}
+TEST(PairPath, LookingAheadOrNotGivesTheSameBits) {
+  expect_pair_paths_agree(test::periodic_gas(), 1500);
+  expect_pair_paths_agree(test::drum_bed(), 3000);
+  expect_pair_paths_agree(test::boulder_in_grains(), 5);
+}
+
+// The automatic choice: ahead where a quarter or more of the slots are
+// apart.
+TEST(PairPath, LooksAheadWhereAQuarterOfTheSlotsAreApart) {
+  PairList L;
+  L.contact = {1, 2, 3, 0};  // a quarter apart
+  L.partner.assign(4, 0);
+  EXPECT_TRUE(look_ahead_pays(L));
+  L.contact = {1, 2, 3, 4, 0};  // a fifth
+  L.partner.assign(5, 0);
+  EXPECT_FALSE(look_ahead_pays(L));
 }
 
 TEST(ContactForces, AreTheNextStepsForcesInADrumWithEndCaps) {

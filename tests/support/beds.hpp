@@ -52,6 +52,39 @@ inline Bed periodic_gas(int particles = 200, uint64_t seed = 12345) {
   return b;
 }
 
+// A boulder (R = 6 mm) in a shell of 120 grains (R = 1 mm, on a Fibonacci
+// sphere, each overlapping it by 3 um and moving slowly), no gravity: one
+// particle with far more pair-list slots than the pair loop looks ahead
+// at once (contact/pair_driver.hpp).
+inline Bed boulder_in_grains() {
+  Bed b;
+  Model& m = b.model;
+  const Material soft{"soft-glass", 1e7, 0.3, 2500};
+  m.materials = {soft};
+  m.set_pair(
+      0, 0,
+      make_pair_params(soft, soft, laws_of<Hertz, MindlinDeresiewicz>, 0.5, damping_ratio_from_restitution(0.8), 0.0));
+  m.domain.lower = {0, 0, 0};
+  m.domain.upper = {0.03, 0.03, 0.03};
+  m.time_step = 0.2 * rayleigh_time_step(soft, 1e-3);
+  m.skin = 0.2e-3;
+  const Vec3 c{0.015, 0.015, 0.015};
+  const double big = 6e-3, small = 1e-3, reach = big + small - 3e-6;
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  b.state.particles.add(c, {}, {}, big, soft.density, 0);
+  const int grains = 120;
+  const double golden = M_PI * (3.0 - std::sqrt(5.0));
+  for (int k = 0; k < grains; ++k) {
+    const double z = 1.0 - 2.0 * (k + 0.5) / grains, rho = std::sqrt(1.0 - z * z), phi = golden * k;
+    const Vec3 n{rho * std::cos(phi), rho * std::sin(phi), z};
+    b.state.particles.add(c + reach * n, {0.01 * u(rng), 0.01 * u(rng), 0.01 * u(rng)},
+                          {10 * u(rng), 10 * u(rng), 10 * u(rng)}, small, soft.density, 0);
+  }
+  prepare(m, b.state);
+  return b;
+}
+
 // A 2D drum (R = 20 mm, centre (0.03, 0.03) m) turning at `speed` rad/s with
 // ~120 discs (R = 0.8-1.2 mm) dropped into its lower half; Thornton normal
 // law, Mindlin-Deresiewicz, dashpots. Particle and wall materials differ.
