@@ -119,7 +119,7 @@ struct PairLoop {
   // The slots of [.., ahead_end) that touch or hold an open contact,
   // kept[cursor .. kept_count), with their separations, computed ahead of
   // their laws (separations_ahead).
-  static constexpr int kAhead = 32;
+  static constexpr int kAhead = 64;
   int64_t ahead_end = 0;
   int cursor = 0, kept_count = 0;
   int64_t kept[kAhead] = {};

@@ -141,7 +141,7 @@ TEST(ContactForces, AreTheNextStepsForcesOfAParticleWithManySlots) {
   int64_t most = 0;
   for (size_t i = 0; i + 1 < L.start.size(); ++i) most = std::max(most, L.start[i + 1] - L.start[i]);
   ASSERT_GT(most, 2 * PairLoop::kAhead);
-  ASSERT_GT(contact_forces(b.model, b.state).pairs.size(), 100u);
+  ASSERT_GT(contact_forces(b.model, b.state).pairs.size(), 250u);
   expect_next_step_forces(b.model, b.state);
 }
 

@@ -52,7 +52,7 @@ inline Bed periodic_gas(int particles = 200, uint64_t seed = 12345) {
   return b;
 }
 
-// A boulder (R = 6 mm) in a shell of 120 grains (R = 1 mm, on a Fibonacci
+// A boulder (R = 10 mm) in a shell of 300 grains (R = 1 mm, on a Fibonacci
 // sphere, each overlapping it by 3 um and moving slowly), no gravity: one
 // particle with far more pair-list slots than the pair loop looks ahead
 // at once (contact/pair_driver.hpp).
@@ -69,11 +69,11 @@ inline Bed boulder_in_grains() {
   m.time_step = 0.2 * rayleigh_time_step(soft, 1e-3);
   m.skin = 0.2e-3;
   const Vec3 c{0.015, 0.015, 0.015};
-  const double big = 6e-3, small = 1e-3, reach = big + small - 3e-6;
+  const double big = 10e-3, small = 1e-3, reach = big + small - 3e-6;
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   b.state.particles.add(c, {}, {}, big, soft.density, 0);
-  const int grains = 120;
+  const int grains = 300;
   const double golden = M_PI * (3.0 - std::sqrt(5.0));
   for (int k = 0; k < grains; ++k) {
     const double z = 1.0 - 2.0 * (k + 0.5) / grains, rho = std::sqrt(1.0 - z * z), phi = golden * k;
