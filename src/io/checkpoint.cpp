@@ -36,8 +36,10 @@ static_assert(sizeof(Particles) == 22 * vec, "new Particles field: add it to vis
 // (from the histories), PairList::rebuild_workspace (a diagnostic), pending (step
 // scratch), force_block (chosen again by the step, sim/step.cpp), and holes,
 // closed and holes_known (the store's holes: derived from the slots by the
-// first open_pending, state/pair_list.hpp), reference_error (from x0 y0 z0).
-static_assert(sizeof(PairList) == 16 * vec + 48, "new PairList field: add it to visit_checkpoint_fields");
+// first open_pending, state/pair_list.hpp), reference_error (from x0 y0 z0),
+// path_build and look_ahead (the pair loop's path, chosen again for the
+// restored list by the first step, sim/step.cpp).
+static_assert(sizeof(PairList) == 16 * vec + 64, "new PairList field: add it to visit_checkpoint_fields");
 static_assert(sizeof(State) == sizeof(Particles) + sizeof(PairList) + sizeof(Wetting) + 7 * vec + 8 + sizeof(RunProgress) + sizeof(RunTag) + 16 + 8 +
                                    sizeof(PhaseTimes),
               "new State field: add it to visit_checkpoint_fields");

@@ -236,12 +236,22 @@ StepCoefficients step_coefficients(const StepScene& k) {
 // contacts' histories) and the particles it finds near the drum get their
 // drum-history slots (sim/drum_slots.hpp). Between builds the list holds
 // every pair that can touch, and only particles with a slot can reach the drum.
-// True if it rebuilt.
-bool rebuild_if_stale(const Model& model, State& s) {
-  if (!s.pair_list_stale) return false;
+void rebuild_if_stale(const Model& model, State& s) {
+  if (!s.pair_list_stale) return;
   build_pair_list(model, s.particles, s.pairs);
   if (model.drum) assign_drum_slots(model, s);
-  return true;
+}
+
+// Whether the pair loop finds the slots that touch ahead of their laws:
+// the model's choice, else look_ahead_pays for the list as built, counted
+// once a build (a granulating run advances one step at a time).
+bool pair_loop_looks_ahead(const Model& model, PairList& L) {
+  if (model.pair_path != Model::PairPath::automatic) return model.pair_path == Model::PairPath::look_ahead;
+  if (L.path_build != L.builds) {
+    L.look_ahead = look_ahead_pays(L);
+    L.path_build = L.builds;
+  }
+  return L.look_ahead;
 }
 
 // f<Rolling, NoSlipLanes>() for the scene's pair loop: with rolling code
@@ -465,13 +475,11 @@ void advance(const Model& model, State& s, int64_t steps) {
   const int threads = threads_for(n);
   if (s.pairs.pending.size() < static_cast<size_t>(threads)) s.pairs.pending.resize(threads);
   if (s.pairs.closed.size() < static_cast<size_t>(threads)) s.pairs.closed.resize(threads);
-  bool look_ahead = false;  // the pair loop's path (look_ahead_pays), chosen again at each rebuild
   for (int64_t step = 0; step < steps; ++step) {
     const StepCoefficients c = step_coefficients(k);
     const double t0 = omp_get_wtime();
-    if (rebuild_if_stale(model, s) || step == 0)
-      look_ahead = model.pair_path == Model::PairPath::automatic ? look_ahead_pays(s.pairs)
-                                                                 : model.pair_path == Model::PairPath::look_ahead;
+    rebuild_if_stale(model, s);
+    const bool look_ahead = pair_loop_looks_ahead(model, s.pairs);
     const double t1 = omp_get_wtime();
     s.timing.neighbours += t1 - t0;
     double max_move2 = 0.0;

@@ -114,6 +114,10 @@ struct PairList {
   // than 2^-149).
   void set_reference_error();
   int64_t builds = 0;
+  // The pair loop's path for build path_build (sim/step.cpp: whether it
+  // finds the slots that touch ahead of their laws). Derived, not saved.
+  int64_t path_build = -1;
+  bool look_ahead = false;
 
   // Bytes of the last rebuild's workspace (cells, carried contacts, the
   // store's moves, thread buffers: neighbor/verlet.cpp), held only while it
