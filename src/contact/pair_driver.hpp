@@ -159,7 +159,6 @@ inline void separations_ahead(PairLoop& loop, int64_t i, int64_t sl, int64_t end
   const Particles& p = loop.p;
   loop.ahead_end = end;
   int k = 0;
-  while (L.start[i + 1] <= sl) ++i;
   for (; sl < end; ++sl) {
     // The owner moves on without a branch; a loop only past owners
     // without slots.
