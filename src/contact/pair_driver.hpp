@@ -147,6 +147,21 @@ template <bool Distance = true>
   return s;
 }
 
+// A slot's store entry, named through contact[], is an address the
+// processor's prefetchers cannot guess: where the pair loop looks ahead
+// (separations_ahead) it asks for the entry of the slot kEntryAhead on (the
+// list's last at most) as it passes each slot, both of the entry's cache
+// lines, so that the entry is in cache when the laws read and write it
+// (docs/performance.md, "Store entries fetched ahead"; the 2D beds' direct
+// path gained nothing from it).
+inline constexpr int64_t kEntryAhead = 64;
+[[gnu::always_inline]] inline void fetch_entry_ahead(const PairList& L, int64_t sl) {
+  const int64_t last = static_cast<int64_t>(L.contact.size()) - 1;  // sl is a slot: the list has one
+  const char* entry = reinterpret_cast<const char*>(&L.history[L.contact[std::min(sl + kEntryAhead, last)]]);
+  __builtin_prefetch(entry);
+  __builtin_prefetch(entry + 64);
+}
+
 // The slots of [sl, end) (owner i's first, then the next owners') that
 // the laws must see, those that touch or hold an open contact, with their
 // separations, in one short loop without branches ahead of the laws: a
@@ -165,6 +180,7 @@ inline void separations_ahead(PairLoop& loop, int64_t i, int64_t sl, int64_t end
     i += static_cast<int64_t>(L.start[i + 1] <= sl);
     while (L.start[i + 1] <= sl) ++i;
     const int32_t j = L.partner[sl];
+    fetch_entry_ahead(L, sl);
     const Separation s = separation<false>(loop.image, p, p.x[i], p.y[i], p.z[i], j);
     const double rsum = p.radius[i] + p.radius[j];
     loop.kept[k] = sl;
