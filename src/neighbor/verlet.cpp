@@ -262,14 +262,6 @@ void reorder_store(PairList& L, std::vector<uint32_t>& to, size_t open) {
 
 }  // namespace
 
-namespace {
-// The plane of cells beyond which cell_order cuts strips. The thesis's 3D
-// slice (50,000 spheres, 100 x 38 x 7 cells) has 266, and its neighbours
-// across it are in cache; the long drum of 10^6 spheres laid from it
-// (100 x 38 x 156), 3,800, cut into strips of 26 x 38.
-constexpr int64_t kPlaneCells = 1024;
-}  // namespace
-
 std::vector<int32_t> cell_order(const Model& model, const Particles& p) {
   const size_t n = p.size();
   std::vector<int32_t> order(n);
@@ -280,27 +272,18 @@ std::vector<int32_t> cell_order(const Model& model, const Particles& p) {
   // lie within (count of the two other axes) cells of it in this order.
   std::array<int, 3> axes{0, 1, 2};
   std::stable_sort(axes.begin(), axes.end(), [&](int a, int b) { return g.count[a] > g.count[b]; });
-  // Where that plane is larger than kPlaneCells (a long drum, its long axis
-  // outermost: the drum's whole cross-section), the middle axis is cut into
-  // strips, each run through whole along the outermost axis: the plane
-  // between a cell and its neighbours across the outermost axis is then a
-  // strip's, and only the particles at a strip's edges have partners far
-  // off in memory.
-  const int a0 = axes[0], a1 = axes[1], a2 = axes[2];
-  const int64_t plane = int64_t(g.count[a1]) * g.count[a2];
-  const int strip = plane > kPlaneCells ? std::max(1, static_cast<int>(kPlaneCells / g.count[a2])) : g.count[a1];
   const Domain& d = model.domain;
   const std::array<const std::vector<double>*, 3> pos{&p.x, &p.y, &p.z};
   const std::array<double, 3> lo{d.lower.x, d.lower.y, d.lower.z}, len{d.length().x, d.length().y, d.length().z};
-  const auto coord = [&](int a, size_t i) {
-    double v = (*pos[a])[i];
-    if (d.periodic[a]) v -= len[a] * std::floor((v - lo[a]) / len[a]);  // as the build wraps it
-    return int64_t{g.coord(a, v)};
-  };
   std::vector<int64_t> key(n);
   for (size_t i = 0; i < n; ++i) {
-    const int64_t c1 = coord(a1, i);
-    key[i] = (((c1 / strip) * g.count[a0] + coord(a0, i)) * strip + c1 % strip) * g.count[a2] + coord(a2, i);
+    int64_t k = 0;
+    for (int a : axes) {
+      double v = (*pos[a])[i];
+      if (d.periodic[a]) v -= len[a] * std::floor((v - lo[a]) / len[a]);  // as the build wraps it
+      k = k * g.count[a] + g.coord(a, v);
+    }
+    key[i] = k;
   }
   std::sort(order.begin(), order.end(),
             [&](int32_t a, int32_t b) { return key[a] < key[b] || (key[a] == key[b] && p.id[a] < p.id[b]); });

@@ -24,11 +24,8 @@ void build_pair_list(const Model& model, Particles& particles, PairList& pairs);
 // Lexicographic in the coordinates of the cells of the list's grid (2 R_max
 // + skin), the axis of most cells outermost, so the particles a cell's
 // neighbours hold lie within a short index window (better cache use in the
-// pair loop and the build); where the two other axes' plane holds more
-// than 1,024 cells (a long drum's cross-section), the middle axis is cut
-// into strips, each run through whole, so that window stays a strip's
-// (docs/performance.md, "Long drums in strips"). Ties by id, so the order
-// depends on the positions and ids alone. A Morton curve instead (tried 2026-12-24, see
+// pair loop and the build); ties by id, so the order depends on the
+// positions and ids alone. A Morton curve instead (tried 2026-12-24, see
 // docs/performance.md) halved the pairs between force blocks but cost the
 // bed on two threads 10 % and the build out of cache 2.7x.
 std::vector<int32_t> cell_order(const Model& model, const Particles& particles);

@@ -243,61 +243,6 @@ TEST(PairList, SortByCellKeepsIdsAndListStaysExact) {
   EXPECT_EQ(listed(L, p.size()), brute_force(m, p, m.skin));
 }
 
-// One sphere in each cell of a periodic grid of counts[0] x counts[1] x
-// counts[2] cells, and where cell_order puts each: rank[(iz * cy + iy) *
-// cx + ix].
-std::vector<int64_t> lattice_ranks(std::array<int, 3> counts) {
-  const double r = 1e-4, skin = 2e-5, cell = 2.0 * r + skin;  // cell_order's cells: 2 r_max + skin
-  std::array<double, 3> box{};
-  for (int a = 0; a < 3; ++a) box[a] = counts[a] * cell * 1.001;
-  const Model m = make_model({true, true, true}, box, skin);
-  Particles p;
-  for (int iz = 0; iz < counts[2]; ++iz)
-    for (int iy = 0; iy < counts[1]; ++iy)
-      for (int ix = 0; ix < counts[0]; ++ix)
-        p.add({(ix + 0.5) * box[0] / counts[0], (iy + 0.5) * box[1] / counts[1], (iz + 0.5) * box[2] / counts[2]},
-              {0, 0, 0}, {0, 0, 0}, r, 2440.0, 0);
-  const std::vector<int32_t> order = cell_order(m, p);  // new k is old order[k]
-  std::vector<int64_t> rank(p.size());
-  for (size_t k = 0; k < order.size(); ++k) rank[static_cast<size_t>(order[k])] = static_cast<int64_t>(k);
-  return rank;
-}
-
-// A plane of at most 1,024 cells (the thesis's 3D slice has 266): the
-// lexicographic order, the axis of most cells outermost.
-TEST(PairList, CellOrderIsLexicographicWhereThePlaneIsSmall) {
-  const int cx = 40, cy = 20, cz = 5;  // x outermost, then y, then z: a plane of 100 cells
-  const std::vector<int64_t> rank = lattice_ranks({cx, cy, cz});
-  for (int iz = 0; iz < cz; ++iz)
-    for (int iy = 0; iy < cy; ++iy)
-      for (int ix = 0; ix < cx; ++ix)
-        ASSERT_EQ(rank[(iz * cy + iy) * cx + ix], (int64_t{ix} * cy + iy) * cz + iz) << ix << " " << iy << " " << iz;
-}
-
-// A long drum's shape: z outermost, a plane of 48 x 24 = 1,152 cells, cut
-// into strips of y 1024 / 24 = 42 cells wide. A cell's neighbour across z
-// then lies 42 x 24 = 1,008 places on in the order (a whole plane, 1,152,
-// lexicographically), the last, narrower strip's 6 x 24 = 144; within a
-// strip, y's neighbour 24 places on and x's the next.
-TEST(PairList, CellOrderCutsALargePlaneIntoStrips) {
-  const int cx = 24, cy = 48, cz = 100;
-  const std::vector<int64_t> rank = lattice_ranks({cx, cy, cz});
-  const auto at = [&](int ix, int iy, int iz) { return rank[(int64_t{iz} * cy + iy) * cx + ix]; };
-  for (int iz = 0; iz + 1 < cz; ++iz)
-    for (int iy = 0; iy < cy; ++iy)
-      for (int ix = 0; ix < cx; ++ix) {
-        ASSERT_EQ(at(ix, iy, iz + 1) - at(ix, iy, iz), iy < 42 ? 42 * 24 : 6 * 24) << ix << " " << iy << " " << iz;
-        if (ix + 1 < cx) {
-          ASSERT_EQ(at(ix + 1, iy, iz) - at(ix, iy, iz), 1);
-        }
-        if (iy + 1 < cy && (iy + 1) % 42 != 0) {
-          ASSERT_EQ(at(ix, iy + 1, iz) - at(ix, iy, iz), 24);
-        }
-      }
-  EXPECT_EQ(at(0, 0, 0), 0);
-  EXPECT_EQ(at(0, 42, 0), int64_t{42} * 24 * cz);  // the second strip starts after the whole first
-}
-
 // The store's holes: a contact that opens takes the first hole at or after
 // the entry of the open slot before it (so the store stays near slot
 // order), else the highest hole below, else a new entry at the end; reused
