@@ -19,6 +19,7 @@
 // it. sim/contact_forces.cpp reports the same sums.
 #pragma once
 #include <algorithm>
+#include <initializer_list>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -104,6 +105,7 @@ struct PairLoop {
   bool layer;             // the drum has a wall layer (boundary/wall_layer.hpp)
   int64_t& deep;          // smallest i of a contact overlapping beyond the smaller radius
   int thread;             // this thread's number (its list of closed contacts)
+  bool fetch_partners;    // looking ahead, fetch the partners' values too (partners_out_of_cache)
   int64_t block_end = 0;  // first particle after the current owner's force block
   MdBatch batch;
   // Per lane of the batch: the pair, and whether the partner shares the
@@ -162,6 +164,43 @@ inline constexpr int64_t kEntryAhead = 64;
   __builtin_prefetch(entry + 64);
 }
 
+// Where a list's pairs reach far in memory (partners_out_of_cache), the
+// pair loop also asks, as it passes each slot, for the values of the
+// partner of the slot kEntryAhead on that its laws read: position and
+// radius (the distance test), velocity, spin, mass and material (the
+// contact frame and the pair's laws). The owner's, read in order, the
+// prefetchers find themselves.
+[[gnu::always_inline]] inline void fetch_partner_ahead(const PairList& L, const Particles& p, int64_t sl) {
+  const int64_t last = static_cast<int64_t>(L.partner.size()) - 1;  // sl is a slot: the list has one
+  const int32_t j = L.partner[std::min(sl + kEntryAhead, last)];
+  for (const double* v : {&p.x[j], &p.y[j], &p.z[j], &p.radius[j], &p.vx[j], &p.vy[j], &p.vz[j], &p.wx[j], &p.wy[j],
+                          &p.wz[j], &p.mass[j]})
+    __builtin_prefetch(v);
+  __builtin_prefetch(&p.material[j]);
+}
+
+// Whether the partners' values are out of cache when their slots come:
+// where an owner's farthest partner lies, on average, more than
+// kPartnerReachInCache particles on. A particle's values are read as a
+// partner about that many owners before they are read as an owner's, and
+// the step touches some 500 B a particle between the two, so beyond a few
+// thousand particles they have left L2: a long drum, numbered cross-section
+// by cross-section, reaches some 6,500 particles at 10^6 spheres, its
+// slice of 5x10^4 some 500. In cache the fetches only cost (3 % on the
+// slice; docs/performance.md, "Partners fetched ahead").
+inline constexpr int64_t kPartnerReachInCache = 2048;
+inline int64_t mean_partner_reach(const PairList& L) {
+  const auto n = static_cast<int64_t>(L.start.size()) - 1;
+  int64_t owners = 0, reach = 0;
+  for (int64_t i = 0; i < n; ++i) {
+    if (L.start[i + 1] == L.start[i]) continue;
+    ++owners;
+    reach += L.partner[L.start[i + 1] - 1] - i;  // partners are sorted: the last is the farthest
+  }
+  return owners > 0 ? reach / owners : 0;
+}
+inline bool partners_out_of_cache(const PairList& L) { return mean_partner_reach(L) > kPartnerReachInCache; }
+
 // The slots of [sl, end) (owner i's first, then the next owners') that
 // the laws must see, those that touch or hold an open contact, with their
 // separations, in one short loop without branches ahead of the laws: a
@@ -169,10 +208,12 @@ inline constexpr int64_t kEntryAhead = 64;
 // laws) is too long for the processor to overlap one slot's with the
 // next's, and a third of the slots are apart, a branch it cannot predict.
 // The same operations as separation(), so the same bits.
-inline void separations_ahead(PairLoop& loop, int64_t i, int64_t sl, int64_t end) {
+// FetchPartners: loop.fetch_partners, a loop of its own (a test inside
+// cost the slice 2.5 %).
+template <bool FetchPartners>
+[[gnu::always_inline]] inline int kept_separations(PairLoop& loop, int64_t i, int64_t sl, int64_t end) {
   const PairList& L = loop.L;
   const Particles& p = loop.p;
-  loop.ahead_end = end;
   int k = 0;
   for (; sl < end; ++sl) {
     // The owner moves on without a branch; a loop only past owners
@@ -181,6 +222,7 @@ inline void separations_ahead(PairLoop& loop, int64_t i, int64_t sl, int64_t end
     while (L.start[i + 1] <= sl) ++i;
     const int32_t j = L.partner[sl];
     fetch_entry_ahead(L, sl);
+    if constexpr (FetchPartners) fetch_partner_ahead(L, p, sl);
     const Separation s = separation<false>(loop.image, p, p.x[i], p.y[i], p.z[i], j);
     const double rsum = p.radius[i] + p.radius[j];
     loop.kept[k] = sl;
@@ -190,6 +232,12 @@ inline void separations_ahead(PairLoop& loop, int64_t i, int64_t sl, int64_t end
     loop.sep_d2[k] = s.d2;
     k += static_cast<int>((s.d2 < rsum * rsum) | (L.contact[sl] != 0));
   }
+  return k;
+}
+inline void separations_ahead(PairLoop& loop, int64_t i, int64_t sl, int64_t end) {
+  loop.ahead_end = end;
+  const int k =
+      loop.fetch_partners ? kept_separations<true>(loop, i, sl, end) : kept_separations<false>(loop, i, sl, end);
   // The kept slots' distances in a loop of their own, which the compiler
   // evaluates kLanes at a time.
   for (int q = 0; q < k; ++q) {

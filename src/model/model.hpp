@@ -30,25 +30,26 @@ struct Model {
   // pair_params[a * materials.size() + b], symmetric.
   std::vector<PairParams> pair_params;
   std::vector<PlaneWall> walls;
-  std::optional<Drum> drum;     // a rotating drum wall, if any
-  std::vector<Spray> sprays;    // spray zones (granulation, thesis 6.2)
-  double stage_start = 0.0;     // s, state time at which this stage (and its speed schedule) began
+  std::optional<Drum> drum;   // a rotating drum wall, if any
+  std::vector<Spray> sprays;  // spray zones (granulation, thesis 6.2)
+  double stage_start = 0.0;   // s, state time at which this stage (and its speed schedule) began
   Domain domain;
-  Vec3 gravity;                 // m/s^2
-  double time_step = 0.0;       // s
-  double critical_time_step = 0.0;  // s, Rayleigh (A.48), for the instability messages (0: unknown)
-  double global_damping = 0.0;  // mass-proportional rate c, 1/s: F = -c m v, M = -c I w (A.32-A.35)
+  Vec3 gravity;                       // m/s^2
+  double time_step = 0.0;             // s
+  double critical_time_step = 0.0;    // s, Rayleigh (A.48), for the instability messages (0: unknown)
+  double global_damping = 0.0;        // mass-proportional rate c, 1/s: F = -c m v, M = -c I w (A.32-A.35)
   double global_damping_start = 0.0;  // s of stage time: global damping acts in [start, end)
   double global_damping_end = 1e300;  // s of stage time
-  double skin = 0.0;            // Verlet skin, m
+  double skin = 0.0;                  // Verlet skin, m
   // Re-sort the particles along the cell grid before every sort_interval-th
   // list build (neighbor/resort.hpp); 0: never. Off in a model built in
   // code; the scenario loader's default is [simulation] sort_interval's.
   int64_t sort_interval = 0;
   // How the pair loop finds the slots that touch (contact/pair_driver.hpp):
-  // ahead of their laws, or as it comes to them; by default the faster for
-  // the list (look_ahead_pays). The same bits either way.
-  enum class PairPath { automatic, look_ahead, direct };
+  // ahead of their laws (look_ahead_fetching: and their partners' values
+  // fetched ahead), or as it comes to them; by default the faster for the
+  // list (look_ahead_pays, partners_out_of_cache). The same bits each way.
+  enum class PairPath { automatic, look_ahead, look_ahead_fetching, direct };
   PairPath pair_path = PairPath::automatic;
 
   const PairParams& pair(int material_a, int material_b) const {

@@ -158,10 +158,10 @@ struct StepScene {
   size_t n_walls;
   const Drum* drum;  // null without a drum
   int64_t drum_slot_count;
-  bool rolling;      // some pair resists rolling: without, the sums have no rolling code
+  bool rolling;        // some pair resists rolling: without, the sums have no rolling code
   bool no_slip_lanes;  // some pair has the no-slip spring: the pair loop batches it too
-  bool layer;        // the drum has a wall layer of fixed beads (boundary/wall_layer.hpp)
-  double half_skin;  // skin/2, m: a larger move since the build makes the list stale
+  bool layer;          // the drum has a wall layer of fixed beads (boundary/wall_layer.hpp)
+  double half_skin;    // skin/2, m: a larger move since the build makes the list stale
 };
 
 // The scene of an advance() call, with the state's derived arrays made to fit
@@ -242,16 +242,31 @@ void rebuild_if_stale(const Model& model, State& s) {
   if (model.drum) assign_drum_slots(model, s);
 }
 
-// Whether the pair loop finds the slots that touch ahead of their laws:
-// the model's choice, else look_ahead_pays for the list as built, counted
-// once a build (a granulating run advances one step at a time).
-bool pair_loop_looks_ahead(const Model& model, PairList& L) {
-  if (model.pair_path != Model::PairPath::automatic) return model.pair_path == Model::PairPath::look_ahead;
+// The pair loop's path: whether it finds the slots that touch ahead of
+// their laws and whether it then fetches their partners' values ahead too.
+// The model's choice, else look_ahead_pays and partners_out_of_cache for the
+// list as built, decided once a build (a granulating run advances one step
+// at a time).
+struct PairLoopPath {
+  bool look_ahead, fetch_partners;
+};
+PairLoopPath pair_loop_path(const Model& model, PairList& L) {
   if (L.path_build != L.builds) {
     L.look_ahead = look_ahead_pays(L);
+    L.fetch_partners = L.look_ahead && partners_out_of_cache(L);
     L.path_build = L.builds;
   }
-  return L.look_ahead;
+  switch (model.pair_path) {
+    case Model::PairPath::look_ahead:
+      return {true, false};
+    case Model::PairPath::look_ahead_fetching:
+      return {true, true};
+    case Model::PairPath::direct:
+      return {false, false};
+    case Model::PairPath::automatic:
+      break;
+  }
+  return {L.look_ahead, L.fetch_partners};
 }
 
 // f<Rolling, NoSlipLanes>() for the scene's pair loop: with rolling code
@@ -271,18 +286,20 @@ void with_pair_path(const StepScene& k, F&& f) {
 // the pairs that start touching wait for their entries (one thread gives
 // them all, in slot order, once every thread is done), then each thread
 // evaluates its own. No entry is written by two threads: no atomics.
-void pair_forces(const StepScene& k, ParticleRange range, int64_t& deep, bool look_ahead) {
-  PairLoop loop{k.model, k.image, k.dt, k.p, k.L, k.layer, deep, omp_get_thread_num(), 0, {}, {}, {}};
+void pair_forces(const StepScene& k, ParticleRange range, int64_t& deep, PairLoopPath path) {
+  PairLoop loop{k.model, k.image, k.dt, k.p, k.L, k.layer, deep, omp_get_thread_num(), path.fetch_partners,
+                0,       {},      {},   {}};
   std::vector<PairList::Pending>& opened = k.L.pending[omp_get_thread_num()];
   opened.clear();
   with_pair_path(k, [&]<bool Rolling, bool NoSlipLanes>() {
-    pair_contacts<Rolling, NoSlipLanes>(loop, range.first, range.last, opened, look_ahead);
+    pair_contacts<Rolling, NoSlipLanes>(loop, range.first, range.last, opened, path.look_ahead);
   });
 #pragma omp barrier
 #pragma omp single
   k.L.open_pending(omp_get_num_threads());
   if (opened.empty()) return;
-  with_pair_path(k, [&]<bool Rolling, bool NoSlipLanes>() { opened_pair_contacts<Rolling, NoSlipLanes>(loop, opened); });
+  with_pair_path(k,
+                 [&]<bool Rolling, bool NoSlipLanes>() { opened_pair_contacts<Rolling, NoSlipLanes>(loop, opened); });
 }
 
 // Gather, particles [lo, hi): the contacts where i is the partner and the
@@ -479,7 +496,7 @@ void advance(const Model& model, State& s, int64_t steps) {
     const StepCoefficients c = step_coefficients(k);
     const double t0 = omp_get_wtime();
     rebuild_if_stale(model, s);
-    const bool look_ahead = pair_loop_looks_ahead(model, s.pairs);
+    const PairLoopPath path = pair_loop_path(model, s.pairs);
     const double t1 = omp_get_wtime();
     s.timing.neighbours += t1 - t0;
     double max_move2 = 0.0;
@@ -491,7 +508,7 @@ void advance(const Model& model, State& s, int64_t steps) {
 #pragma omp parallel num_threads(threads) reduction(max : max_move2) reduction(min : bad, deep)
     {
       const ParticleRange range = thread_range(k.L, n, omp_get_thread_num(), omp_get_num_threads());
-      pair_forces(k, range, deep, look_ahead);
+      pair_forces(k, range, deep, path);
 #pragma omp barrier
       if (k.layer) wall_layer_loads(k);
 #pragma omp master

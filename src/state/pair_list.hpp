@@ -30,9 +30,15 @@ namespace drumdem {
 
 // Particles per force block for n particles: the largest power of two up to
 // n / 32 (so a run of a few thousand particles still splits well between
-// threads), at most kMaxForceBlock (its force and torque sums, 48 B a
-// particle, stay in L2 while its pairs are evaluated).
-inline constexpr int64_t kMaxForceBlock = 1024;
+// threads), at most kMaxForceBlock. A long drum's particles are numbered
+// cross-section by cross-section (neighbor/verlet.cpp, cell_order), some
+// 6,500 particles a plane of cells at 10^6 spheres: blocks of 16,384 hold a
+// pair across planes within one block far more often than blocks of 1,024
+// (whose every such pair was between blocks), and the sums that are live at
+// once (a plane's, 48 B a particle) stay within L2. Runs below 65,536
+// particles keep the blocks of 1,024 or fewer they had (docs/performance.md,
+// "Partners fetched ahead").
+inline constexpr int64_t kMaxForceBlock = 16384;
 inline int64_t force_block_size(int64_t n) {
   int64_t b = 1;
   while (2 * b <= std::min(kMaxForceBlock, n / 32)) b *= 2;
@@ -90,17 +96,17 @@ struct PairForce {
 inline constexpr int64_t kMaxSlots = INT32_MAX;
 
 struct PairList {
-  std::vector<int64_t> start;              // size N+1
-  std::vector<int32_t> partner;            // 4 B per slot
-  std::vector<uint32_t> contact;           // 4 B per slot: entry in history, 0 while the pair is apart
-  PageVector<StoreEntry> history;          // the store: entry 0 empty, then the open contacts (and holes)
-  std::vector<int64_t> reverse_start;      // size N+1
-  PageVector<int32_t> reverse_slot;        // the slots between blocks, by partner
-  PageVector<PairForce> between_output;    // this step's force of each, in reverse-index order
-  PageVector<Vec3> between_rolling;        // and its rolling torque (N m), where `rolling`; else empty
-  bool rolling = false;                    // some pair of the model resists rolling (set with the reverse index)
-  std::vector<uint32_t> between_start;     // size N+1: owner i's slots between blocks are numbered from here
-  PageVector<uint32_t> between_position;   // the q of each slot between blocks, in slot order
+  std::vector<int64_t> start;             // size N+1
+  std::vector<int32_t> partner;           // 4 B per slot
+  std::vector<uint32_t> contact;          // 4 B per slot: entry in history, 0 while the pair is apart
+  PageVector<StoreEntry> history;         // the store: entry 0 empty, then the open contacts (and holes)
+  std::vector<int64_t> reverse_start;     // size N+1
+  PageVector<int32_t> reverse_slot;       // the slots between blocks, by partner
+  PageVector<PairForce> between_output;   // this step's force of each, in reverse-index order
+  PageVector<Vec3> between_rolling;       // and its rolling torque (N m), where `rolling`; else empty
+  bool rolling = false;                   // some pair of the model resists rolling (set with the reverse index)
+  std::vector<uint32_t> between_start;    // size N+1: owner i's slots between blocks are numbered from here
+  PageVector<uint32_t> between_position;  // the q of each slot between blocks, in slot order
   // Particles per force block the reverse index is built for (0: not yet
   // chosen, force_block_size).
   int64_t force_block = 0;
@@ -115,9 +121,11 @@ struct PairList {
   void set_reference_error();
   int64_t builds = 0;
   // The pair loop's path for build path_build (sim/step.cpp: whether it
-  // finds the slots that touch ahead of their laws). Derived, not saved.
+  // finds the slots that touch ahead of their laws, and whether it fetches
+  // their partners' values ahead too). Derived, not saved.
   int64_t path_build = -1;
   bool look_ahead = false;
+  bool fetch_partners = false;
 
   // Bytes of the last rebuild's workspace (cells, carried contacts, the
   // store's moves, thread buffers: neighbor/verlet.cpp), held only while it

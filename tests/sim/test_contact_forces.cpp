@@ -145,13 +145,14 @@ TEST(ContactForces, AreTheNextStepsForcesOfAParticleWithManySlots) {
   expect_next_step_forces(b.model, b.state);
 }
 
-// The pair loop's two paths (slots found ahead of their laws, or as it
-// comes to them) give the same bits, whichever the automatic choice would
-// take: a periodic gas, a 2D drum bed with Thornton's laws, the boulder.
-void expect_pair_paths_agree(Bed b, int64_t steps) {
+// The pair loop's paths (slots found ahead of their laws, with their
+// partners' values fetched ahead or not, or as it comes to them) give the
+// same bits, whichever the automatic choice would take: a periodic gas, a
+// 2D drum bed with Thornton's laws, the boulder.
+void expect_pair_paths_agree(Bed b, int64_t steps, Model::PairPath ahead) {
   test::ThreadLimit two(2);
   Bed direct = b;
-  b.model.pair_path = Model::PairPath::look_ahead;
+  b.model.pair_path = ahead;
   direct.model.pair_path = Model::PairPath::direct;
   advance(b.model, b.state, steps);
   advance(direct.model, direct.state, steps);
@@ -168,9 +169,11 @@ void expect_pair_paths_agree(Bed b, int64_t steps) {
   EXPECT_GT(b.state.pairs.open_contacts(), 20u);
 }
 TEST(PairPath, LookingAheadOrNotGivesTheSameBits) {
-  expect_pair_paths_agree(test::periodic_gas(), 1500);
-  expect_pair_paths_agree(test::drum_bed(), 3000);
-  expect_pair_paths_agree(test::boulder_in_grains(), 5);
+  for (Model::PairPath ahead : {Model::PairPath::look_ahead, Model::PairPath::look_ahead_fetching}) {
+    expect_pair_paths_agree(test::periodic_gas(), 1500, ahead);
+    expect_pair_paths_agree(test::drum_bed(), 3000, ahead);
+    expect_pair_paths_agree(test::boulder_in_grains(), 5, ahead);
+  }
 }
 
 // The automatic choice: ahead where a quarter or more of the slots are
@@ -183,6 +186,25 @@ TEST(PairPath, LooksAheadWhereAQuarterOfTheSlotsAreApart) {
   L.contact = {1, 2, 3, 4, 0};  // a fifth
   L.partner.assign(5, 0);
   EXPECT_FALSE(look_ahead_pays(L));
+}
+
+// The partners fetched ahead where an owner's farthest partner lies, on
+// average, more than kPartnerReachInCache particles on: owners 0, 1 and 3
+// (2 has no slots) reach 5, 1 and r - 3 on.
+TEST(PairPath, FetchesThePartnersWhereTheyReachFar) {
+  PairList L;
+  const auto owners_reach = [&](int32_t r) {
+    L.start = {0, 2, 3, 3, 5, 5};
+    L.partner = {1, 5, 2, 4, r};
+    return mean_partner_reach(L);
+  };
+  EXPECT_EQ(owners_reach(9), (5 + 1 + 6) / 3);
+  const auto far = static_cast<int32_t>(3 * kPartnerReachInCache - 3);
+  EXPECT_EQ(owners_reach(far), kPartnerReachInCache);  // (5 + 1 + 3 kPartnerReachInCache - 6) / 3: not beyond
+  EXPECT_FALSE(partners_out_of_cache(L));
+  EXPECT_TRUE((owners_reach(far + 9), partners_out_of_cache(L)));
+  L = PairList{};
+  EXPECT_EQ(mean_partner_reach(L), 0);  // no particles
 }
 
 TEST(ContactForces, AreTheNextStepsForcesInADrumWithEndCaps) {
