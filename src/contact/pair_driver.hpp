@@ -105,7 +105,6 @@ struct PairLoop {
   bool layer;             // the drum has a wall layer (boundary/wall_layer.hpp)
   int64_t& deep;          // smallest i of a contact overlapping beyond the smaller radius
   int thread;             // this thread's number (its list of closed contacts)
-  bool fetch_partners;    // looking ahead, fetch the partners' values too (partners_out_of_cache)
   int64_t block_end = 0;  // first particle after the current owner's force block
   MdBatch batch;
   // Per lane of the batch: the pair, and whether the partner shares the
@@ -127,6 +126,7 @@ struct PairLoop {
   int64_t kept[kAhead] = {};
   double sep_x[kAhead] = {}, sep_y[kAhead] = {}, sep_z[kAhead] = {}, sep_d2[kAhead] = {};
   double sep_d[kAhead] = {}, sep_inv_d[kAhead] = {};
+  bool fetch_partners = false;  // looking ahead, fetch the partners' values too (partners_out_of_cache)
 };
 
 // The separation of a slot's pair, j - i folded to the nearest image, and

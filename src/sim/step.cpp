@@ -287,8 +287,8 @@ void with_pair_path(const StepScene& k, F&& f) {
 // them all, in slot order, once every thread is done), then each thread
 // evaluates its own. No entry is written by two threads: no atomics.
 void pair_forces(const StepScene& k, ParticleRange range, int64_t& deep, PairLoopPath path) {
-  PairLoop loop{k.model, k.image, k.dt, k.p, k.L, k.layer, deep, omp_get_thread_num(), path.fetch_partners,
-                0,       {},      {},   {}};
+  PairLoop loop{k.model, k.image, k.dt, k.p, k.L, k.layer, deep, omp_get_thread_num(), 0, {}, {}, {}};
+  loop.fetch_partners = path.fetch_partners;
   std::vector<PairList::Pending>& opened = k.L.pending[omp_get_thread_num()];
   opened.clear();
   with_pair_path(k, [&]<bool Rolling, bool NoSlipLanes>() {
