@@ -19,9 +19,9 @@
 // it. sim/contact_forces.cpp reports the same sums.
 #pragma once
 #include <algorithm>
-#include <initializer_list>
 #include <cmath>
 #include <cstdint>
+#include <initializer_list>
 #include <vector>
 
 #include "contact/pair_force.hpp"
@@ -185,9 +185,9 @@ inline constexpr int64_t kEntryAhead = 64;
 // partner about that many owners before they are read as an owner's, and
 // the step touches some 500 B a particle between the two, so beyond a few
 // thousand particles they have left L2: a long drum, numbered cross-section
-// by cross-section, reaches some 6,500 particles at 10^6 spheres, its
-// slice of 5x10^4 some 500. In cache the fetches only cost (3 % on the
-// slice; docs/performance.md, "Partners fetched ahead").
+// by cross-section, reaches 8,675 particles at 10^6 spheres, its slice of
+// 5x10^4 386. In cache the fetches only cost (3 % on the slice;
+// docs/performance.md, "Partners fetched ahead").
 inline constexpr int64_t kPartnerReachInCache = 2048;
 inline int64_t mean_partner_reach(const PairList& L) {
   const auto n = static_cast<int64_t>(L.start.size()) - 1;
