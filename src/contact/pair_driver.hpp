@@ -157,9 +157,13 @@ template <bool Distance = true>
 // (docs/performance.md, "Store entries fetched ahead"; the 2D beds' direct
 // path gained nothing from it).
 inline constexpr int64_t kEntryAhead = 64;
-[[gnu::always_inline]] inline void fetch_entry_ahead(const PairList& L, int64_t sl) {
+// The slot kEntryAhead on from slot sl, the list's last at most.
+[[gnu::always_inline]] inline int64_t slot_ahead(const PairList& L, int64_t sl) {
   const int64_t last = static_cast<int64_t>(L.contact.size()) - 1;  // sl is a slot: the list has one
-  const char* entry = reinterpret_cast<const char*>(&L.history[L.contact[std::min(sl + kEntryAhead, last)]]);
+  return std::min(sl + kEntryAhead, last);
+}
+[[gnu::always_inline]] inline void fetch_entry_ahead(const PairList& L, int64_t ahead) {
+  const char* entry = reinterpret_cast<const char*>(&L.history[L.contact[ahead]]);
   __builtin_prefetch(entry);
   __builtin_prefetch(entry + 64);
 }
@@ -170,9 +174,8 @@ inline constexpr int64_t kEntryAhead = 64;
 // radius (the distance test), velocity, spin, mass and material (the
 // contact frame and the pair's laws). The owner's, read in order, the
 // prefetchers find themselves.
-[[gnu::always_inline]] inline void fetch_partner_ahead(const PairList& L, const Particles& p, int64_t sl) {
-  const int64_t last = static_cast<int64_t>(L.partner.size()) - 1;  // sl is a slot: the list has one
-  const int32_t j = L.partner[std::min(sl + kEntryAhead, last)];
+[[gnu::always_inline]] inline void fetch_partner_ahead(const PairList& L, const Particles& p, int64_t ahead) {
+  const int32_t j = L.partner[ahead];
   for (const double* v : {&p.x[j], &p.y[j], &p.z[j], &p.radius[j], &p.vx[j], &p.vy[j], &p.vz[j], &p.wx[j], &p.wy[j],
                           &p.wz[j], &p.mass[j]})
     __builtin_prefetch(v);
@@ -221,8 +224,9 @@ template <bool FetchPartners>
     i += static_cast<int64_t>(L.start[i + 1] <= sl);
     while (L.start[i + 1] <= sl) ++i;
     const int32_t j = L.partner[sl];
-    fetch_entry_ahead(L, sl);
-    if constexpr (FetchPartners) fetch_partner_ahead(L, p, sl);
+    const int64_t ahead = slot_ahead(L, sl);
+    fetch_entry_ahead(L, ahead);
+    if constexpr (FetchPartners) fetch_partner_ahead(L, p, ahead);
     const Separation s = separation<false>(loop.image, p, p.x[i], p.y[i], p.z[i], j);
     const double rsum = p.radius[i] + p.radius[j];
     loop.kept[k] = sl;

@@ -202,7 +202,8 @@ TEST(PairPath, FetchesThePartnersWhereTheyReachFar) {
   const auto far = static_cast<int32_t>(3 * kPartnerReachInCache - 3);
   EXPECT_EQ(owners_reach(far), kPartnerReachInCache);  // (5 + 1 + 3 kPartnerReachInCache - 6) / 3: not beyond
   EXPECT_FALSE(partners_out_of_cache(L));
-  EXPECT_TRUE((owners_reach(far + 9), partners_out_of_cache(L)));
+  EXPECT_EQ(owners_reach(far + 9), kPartnerReachInCache + 3);
+  EXPECT_TRUE(partners_out_of_cache(L));
   L = PairList{};
   EXPECT_EQ(mean_partner_reach(L), 0);  // no particles
 }
