@@ -190,7 +190,10 @@ inline constexpr int64_t kEntryAhead = 64;
 // thousand particles they have left L2: a long drum, numbered cross-section
 // by cross-section, reaches 8,675 particles at 10^6 spheres, its slice of
 // 5x10^4 386. In cache the fetches only cost (3 % on the slice;
-// docs/performance.md, "Partners fetched ahead").
+// docs/performance.md, "Partners fetched ahead"). Cut into strips
+// (neighbor/verlet.hpp, cell_order), the long drum still reaches 8,500 on
+// average, from the strips' sides: the fetches still pay there (without
+// them 11.0-11.3 M particle-steps/s against 12.4-12.6 M).
 inline constexpr int64_t kPartnerReachInCache = 2048;
 inline int64_t mean_partner_reach(const PairList& L) {
   const auto n = static_cast<int64_t>(L.start.size()) - 1;

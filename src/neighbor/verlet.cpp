@@ -275,15 +275,25 @@ std::vector<int32_t> cell_order(const Model& model, const Particles& p) {
   const Domain& d = model.domain;
   const std::array<const std::vector<double>*, 3> pos{&p.x, &p.y, &p.z};
   const std::array<double, 3> lo{d.lower.x, d.lower.y, d.lower.z}, len{d.length().x, d.length().y, d.length().z};
+  // Strips: where a step along the outer axis spans more than 2
+  // kStripPlane particles (a plane of the other two axes: a long drum's
+  // whole cross-section), the middle axis is cut into strips of about
+  // kStripPlane particles a plane, each run through whole along the outer
+  // axis, so that an owner's partners one plane on are still in L2
+  // (verlet.hpp).
+  const int64_t n0 = g.count[axes[0]], n1 = g.count[axes[1]], n2 = g.count[axes[2]];
+  const int64_t plane = static_cast<int64_t>(n) / n0;
+  const int64_t strip = plane > 2 * kStripPlane ? std::clamp<int64_t>(n1 * kStripPlane / plane, 1, n1) : n1;
   std::vector<int64_t> key(n);
   for (size_t i = 0; i < n; ++i) {
-    int64_t k = 0;
-    for (int a : axes) {
+    std::array<int64_t, 3> c{};  // outer, middle, inner
+    for (int q = 0; q < 3; ++q) {
+      const int a = axes[q];
       double v = (*pos[a])[i];
       if (d.periodic[a]) v -= len[a] * std::floor((v - lo[a]) / len[a]);  // as the build wraps it
-      k = k * g.count[a] + g.coord(a, v);
+      c[q] = g.coord(a, v);
     }
-    key[i] = k;
+    key[i] = (((c[1] / strip) * n0 + c[0]) * strip + c[1] % strip) * n2 + c[2];
   }
   std::sort(order.begin(), order.end(),
             [&](int32_t a, int32_t b) { return key[a] < key[b] || (key[a] == key[b] && p.id[a] < p.id[b]); });
@@ -427,9 +437,10 @@ void build_pair_list(const Model& model, Particles& p, PairList& L) {
       }
   }
   if (found_total > kMaxSlots)
-    throw Error(fmt::format("pair list: {} pairs of particles within reach, more than the {} its 32-bit slot "
-                            "indices can number (about 4e8 particles of a dense bed)",
-                            found_total, kMaxSlots));
+    throw Error(
+        fmt::format("pair list: {} pairs of particles within reach, more than the {} its 32-bit slot "
+                    "indices can number (about 4e8 particles of a dense bed)",
+                    found_total, kMaxSlots));
   if (have_old) {
     const size_t peak = L.history.size();  // open contacts and holes: what the store held at most since the last build
     reorder_store(L, w.moved_to, static_cast<size_t>(open));

@@ -25,9 +25,20 @@ void build_pair_list(const Model& model, Particles& particles, PairList& pairs);
 // + skin), the axis of most cells outermost, so the particles a cell's
 // neighbours hold lie within a short index window (better cache use in the
 // pair loop and the build); ties by id, so the order depends on the
-// positions and ids alone. A Morton curve instead (tried 2026-12-24, see
-// docs/performance.md) halved the pairs between force blocks but cost the
-// bed on two threads 10 % and the build out of cache 2.7x.
+// positions and ids alone. That window is a plane of the two other axes:
+// where it holds more than 2 kStripPlane particles (a long drum, numbered
+// cross-section by cross-section: 6,400 particles a plane at 10^6 spheres,
+// some 3 MB of what a step touches, so an owner's partners one plane on
+// have left L2 when they come), the middle axis is cut into strips of about
+// kStripPlane particles a plane, each run through whole along the outer
+// axis, one after the other; only the particles at a strip's side have
+// partners far off (the next strip), whose values the pair loop fetches
+// ahead (contact/pair_driver.hpp). Measured at 10^6 spheres: +6-10 %
+// (docs/performance.md, "Long drums in strips of 1,024 particles a
+// plane"). A bed of smaller planes keeps its order, bit for bit. A Morton
+// curve instead (tried 2026-12-24) halved the pairs between force blocks
+// but cost the bed on two threads 10 % and the build out of cache 2.7x.
+inline constexpr int64_t kStripPlane = 1024;
 std::vector<int32_t> cell_order(const Model& model, const Particles& particles);
 
 // Reorder particles in cell order. Only before the first build: it

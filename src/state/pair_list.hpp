@@ -31,11 +31,12 @@ namespace drumdem {
 // Particles per force block for n particles: the largest power of two up to
 // n / 32 (so a run of a few thousand particles still splits well between
 // threads), at most kMaxForceBlock. A long drum's particles are numbered
-// cross-section by cross-section (neighbor/verlet.cpp, cell_order), some
-// 6,500 particles a plane of cells at 10^6 spheres: blocks of 16,384 hold a
-// pair across planes within one block far more often than blocks of 1,024
-// (whose every such pair was between blocks), and the sums that are live at
-// once (a plane's, 48 B a particle) stay within L2. Runs below 65,536
+// plane by plane of cells (neighbor/verlet.hpp, cell_order: a strip's
+// plane of some 1,000 particles at 10^6 spheres, a cross-section's 6,500
+// before the strips): blocks of 16,384 hold a pair across planes within one
+// block far more often than blocks of 1,024 (whose every such pair was
+// between blocks; with the strips, blocks of 4,096 ran 3-4 % slower), and
+// the sums that are live at once (48 B a particle) stay within L2. Runs below 65,536
 // particles keep the blocks of 1,024 or fewer they had (docs/performance.md,
 // "Partners fetched ahead").
 inline constexpr int64_t kMaxForceBlock = 16384;

@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <numeric>
 #include <random>
 #include <set>
 #include <string>
@@ -241,6 +242,83 @@ TEST(PairList, SortByCellKeepsIdsAndListStaysExact) {
   PairList L;
   build_pair_list(m, p, L);
   EXPECT_EQ(listed(L, p.size()), brute_force(m, p, m.skin));
+}
+
+// A simple cubic lattice of sites.x x sites.y x sites.z particles of radius
+// 1e-4 m in a periodic box, spaced so that the cell order's grid (cells of
+// 2 r + skin = 5e-4 m with make_model's skin of 3e-4 m) holds exactly 8 a
+// cell, and each particle lists its 26 lattice neighbours (axes, face and
+// body diagonals: 2.5e-4 to 4.3e-4 m, within 2 r + skin) and no more.
+struct Lattice {
+  Model model;
+  Particles particles;
+  double spacing;  // m
+};
+Lattice lattice(std::array<int, 3> sites) {
+  const double r = 1e-4, skin = 3e-4, s = 0.5 * (2.0 * r + skin) * (1.0 + 1e-3);
+  Lattice l{make_model({true, true, true}, {sites[0] * s, sites[1] * s, sites[2] * s}, skin), {}, s};
+  for (int k = 0; k < sites[2]; ++k)
+    for (int j = 0; j < sites[1]; ++j)
+      for (int i = 0; i < sites[0]; ++i)
+        l.particles.add({(i + 0.5) * s, (j + 0.5) * s, (k + 0.5) * s}, {0, 0, 0}, {0, 0, 0}, r, 2440.0, 0);
+  return l;
+}
+
+// The fraction of listed pairs whose partner lies more than `reach` particles on.
+double far_fraction(const PairList& L, int64_t reach) {
+  int64_t far = 0;
+  for (size_t i = 0; i + 1 < L.start.size(); ++i)
+    for (int64_t sl = L.start[i]; sl < L.start[i + 1]; ++sl) far += L.partner[sl] - static_cast<int64_t>(i) > reach;
+  return static_cast<double>(far) / static_cast<double>(L.partner.size());
+}
+
+// Below 2 kStripPlane particles a plane of cells (here 12 x 12 cells of 8)
+// the order is lexicographic in the cells, the axis of most cells (z)
+// outermost, then x, then y (ties of count keep the axes' order), ties by
+// id: the order every smaller bed has had.
+TEST(CellOrder, RowsWhereAPlaneIsInCache) {
+  Lattice l = lattice({24, 24, 40});  // cells 12 x 12 x 20: 1,152 particles a z-plane
+  const std::vector<int32_t> order = cell_order(l.model, l.particles);
+  const auto cell = [&](double v) { return static_cast<int>(v / (2.0 * l.spacing)); };
+  const auto key = [&](int32_t i) {
+    const Particles& p = l.particles;
+    return std::array<int, 4>{cell(p.z[i]), cell(p.x[i]), cell(p.y[i]), p.id[i]};
+  };
+  ASSERT_EQ(order.size(), l.particles.size());
+  for (size_t k = 1; k < order.size(); ++k) ASSERT_LT(key(order[k - 1]), key(order[k])) << k;
+}
+
+// Where a plane holds more (a long box of 18 x 18 cells of 8, 2,592 a
+// plane), the middle axis (x) is cut into strips of 7 cells (about
+// kStripPlane particles a plane): an owner's partners one plane on lie
+// about 1,000 particles on, not 2,600, and only the pairs across a strip's
+// side (3 of the 36 lattice layers of x, 9 of their 13 pairs listed) and
+// across the periodic ends (1 of 48 layers of z) reach far. In rows, 9 of
+// 13 pairs of every second z-layer (35 %) reach a plane on.
+TEST(CellOrder, StripsWhereAPlaneIsNot) {
+  Lattice l = lattice({36, 36, 48});
+  Particles rows = l.particles;
+  std::vector<int32_t> row_order(rows.size());
+  std::iota(row_order.begin(), row_order.end(), 0);
+  const auto cell = [&](double v) { return static_cast<int>(v / (2.0 * l.spacing)); };
+  std::stable_sort(row_order.begin(), row_order.end(), [&](int32_t a, int32_t b) {
+    return std::array<int, 3>{cell(rows.z[a]), cell(rows.x[a]), cell(rows.y[a])} <
+           std::array<int, 3>{cell(rows.z[b]), cell(rows.x[b]), cell(rows.y[b])};
+  });
+  rows.permute(row_order);
+  sort_particles_by_cell(l.model, l.particles);
+  std::vector<int32_t> ids = l.particles.id;
+  std::sort(ids.begin(), ids.end());
+  for (size_t k = 0; k < ids.size(); ++k) ASSERT_EQ(ids[k], static_cast<int32_t>(k));
+
+  PairList in_strips, in_rows;
+  build_pair_list(l.model, l.particles, in_strips);
+  build_pair_list(l.model, rows, in_rows);
+  ASSERT_EQ(in_strips.partner.size(), 13 * l.particles.size());  // 26 neighbours each, listed once
+  ASSERT_EQ(in_rows.partner.size(), in_strips.partner.size());
+  const double strips = far_fraction(in_strips, 2 * kStripPlane), plain = far_fraction(in_rows, 2 * kStripPlane);
+  EXPECT_NEAR(strips, 3.0 / 36 * 9 / 13 + 1.0 / 48 * 9 / 13, 0.01);
+  EXPECT_NEAR(plain, 0.5 * 9 / 13 + 0.5 / 48 * 9 / 13, 0.01);
 }
 
 // The store's holes: a contact that opens takes the first hole at or after
