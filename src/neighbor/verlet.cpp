@@ -275,12 +275,8 @@ std::vector<int32_t> cell_order(const Model& model, const Particles& p) {
   const Domain& d = model.domain;
   const std::array<const std::vector<double>*, 3> pos{&p.x, &p.y, &p.z};
   const std::array<double, 3> lo{d.lower.x, d.lower.y, d.lower.z}, len{d.length().x, d.length().y, d.length().z};
-  // Strips: where a step along the outer axis spans more than 2
-  // kStripPlane particles (a plane of the other two axes: a long drum's
-  // whole cross-section), the middle axis is cut into strips of about
-  // kStripPlane particles a plane, each run through whole along the outer
-  // axis, so that an owner's partners one plane on are still in L2
-  // (verlet.hpp).
+  // Strips of about kStripPlane particles a plane across the middle axis
+  // where a plane of the other two holds more than twice that (verlet.hpp).
   const int64_t n0 = g.count[axes[0]], n1 = g.count[axes[1]], n2 = g.count[axes[2]];
   const int64_t plane = static_cast<int64_t>(n) / n0;
   const int64_t strip = plane > 2 * kStripPlane ? std::clamp<int64_t>(n1 * kStripPlane / plane, 1, n1) : n1;

@@ -36,9 +36,9 @@ namespace drumdem {
 // before the strips): blocks of 16,384 hold a pair across planes within one
 // block far more often than blocks of 1,024 (whose every such pair was
 // between blocks; with the strips, blocks of 4,096 ran 3-4 % slower), and
-// the sums that are live at once (48 B a particle) stay within L2. Runs below 65,536
-// particles keep the blocks of 1,024 or fewer they had (docs/performance.md,
-// "Partners fetched ahead").
+// the sums that are live at once (48 B a particle) stay within L2. Runs
+// below 65,536 particles keep the blocks of 1,024 or fewer they had
+// (docs/performance.md, "Partners fetched ahead").
 inline constexpr int64_t kMaxForceBlock = 16384;
 inline int64_t force_block_size(int64_t n) {
   int64_t b = 1;
