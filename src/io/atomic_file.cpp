@@ -17,6 +17,26 @@ namespace {
   throw Error(fmt::format("{}: {}: {}", p.string(), what, io_failure_reason(errno)));
 }
 
+// Make a rename into path's directory durable.
+void sync_directory(const std::filesystem::path& path) {
+  const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
+  const int d = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (d >= 0) {
+    ::fsync(d);
+    ::close(d);
+  }
+}
+
+// Rename from over path; on failure from is removed and Error names path.
+void rename_over(const std::filesystem::path& from, const std::filesystem::path& path) {
+  if (::rename(from.c_str(), path.c_str()) != 0) {
+    const int e = errno;
+    ::unlink(from.c_str());
+    errno = e;
+    fail(path, "cannot rename the temporary file over");
+  }
+}
+
 }  // namespace
 
 std::string io_failure_reason(int e) {
@@ -92,20 +112,22 @@ void AtomicFile::commit(bool sync) {
   }
   fd_ = -1;
   kill_point("rename");
-  if (::rename(tmp_.c_str(), path_.c_str()) != 0) {
-    const int e = errno;
-    ::unlink(tmp_.c_str());
+  rename_over(tmp_, path_);
+  if (sync) sync_directory(path_);  // make the rename itself durable
+}
+
+void replace_file_atomic(const std::filesystem::path& from, const std::filesystem::path& path) {
+  const int fd = ::open(from.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) fail(from, "cannot open");
+  const bool synced = ::fsync(fd) == 0;
+  const int e = errno;
+  ::close(fd);
+  if (!synced) {
     errno = e;
-    fail(path_, "cannot rename the temporary file over");
+    fail(from, "fsync failed");
   }
-  if (sync) {  // make the rename itself durable
-    const std::filesystem::path dir = path_.has_parent_path() ? path_.parent_path() : ".";
-    const int d = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-    if (d >= 0) {
-      ::fsync(d);
-      ::close(d);
-    }
-  }
+  rename_over(from, path);
+  sync_directory(path);
 }
 
 void write_file_atomic(const std::filesystem::path& path, std::string_view content, bool sync, const char* kill_point) {

@@ -39,6 +39,11 @@ class AtomicFile {
 // a full disk or quota, a read-only file system, no permission.
 std::string io_failure_reason(int error_number);
 
+// Put the finished file `from` (written by another library: HDF5) in place
+// of `path`: fsync it, rename it over, fsync the directory. Throws Error
+// naming the file; on a failed rename `from` is removed.
+void replace_file_atomic(const std::filesystem::path& from, const std::filesystem::path& path);
+
 // Replace the file at `path` with `content` atomically.
 void write_file_atomic(const std::filesystem::path& path, std::string_view content, bool sync = true,
                        const char* kill_point = "");

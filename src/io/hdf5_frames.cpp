@@ -357,25 +357,79 @@ herr_t collect_name(hid_t, const char* name, const H5L_info_t*, void* out) {
   static_cast<std::vector<std::string>*>(out)->push_back(name);
   return 0;
 }
+
+// Whether a frame named `name` comes before frame `frames` (a name that is
+// not a number is kept).
+bool before(const std::string& name, int64_t frames) {
+  char* end = nullptr;
+  const long long k = std::strtoll(name.c_str(), &end, 10);
+  return *end != '\0' || k < frames;
+}
+
+// The names of a group's links.
+std::vector<std::string> link_names(const Out& f, hid_t group, const char* what) {
+  std::vector<std::string> names;
+  if (H5Literate(group, H5_INDEX_NAME, H5_ITER_NATIVE, nullptr, collect_name, &names) < 0) f.check(-1, what);
+  return names;
+}
 }  // namespace
 
 int64_t Hdf5FrameWriter::truncate(int64_t frames) {
   const Out f(path_);
-  std::vector<std::string> names;
-  if (H5Literate(group_, H5_INDEX_NAME, H5_ITER_NATIVE, nullptr, collect_name, &names) < 0)
-    f.check(-1, "list the frames");
   int64_t kept = 0;
-  for (const std::string& name : names) {
-    char* end = nullptr;
-    const long long k = std::strtoll(name.c_str(), &end, 10);
-    if (*end != '\0' || k < frames) {
+  for (const std::string& name : link_names(f, group_, "list the frames")) {
+    if (before(name, frames)) {
       ++kept;
       continue;
     }
-    if (H5Ldelete(group_, name.c_str(), H5P_DEFAULT) < 0) f.check(-1, fmt::format("delete frame {}", name).c_str());
+    // A frame being written when the run stopped can have its link on disk
+    // and not its object header, which unlinking must update: HDF5 cannot
+    // delete it, and the file is rebuilt without it.
+    if (H5Ldelete(group_, name.c_str(), H5P_DEFAULT) < 0) return rebuild(frames);
   }
   frames_ = std::max<int64_t>(frames, 0);  // numbered as frames.csv, even if earlier frames are missing
   if (H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0) f.check(-1, "flush");
+  return kept;
+}
+
+int64_t Hdf5FrameWriter::rebuild(int64_t frames) {
+  const Out f(path_);
+  const std::filesystem::path tmp = path_.string() + ".rebuild";
+  Handle out{f.check(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
+                     fmt::format("create {} to rebuild the file in", tmp.string()).c_str()),
+             H5Fclose};
+  f.string_attribute(out.id, "format", "drumdem-frames");
+  f.scalar_attribute<int64_t>(out.id, "version", hdf5_frames_version);
+  // /run and /model, as written with the first frame; if they do not copy
+  // whole, the next frame writes them again.
+  bool model = H5Lexists(file_, "model", H5P_DEFAULT) > 0 && H5Lexists(file_, "run", H5P_DEFAULT) > 0;
+  for (const char* name : {"run", "model"})
+    model = model && H5Ocopy(file_, name, out.id, name, H5P_DEFAULT, H5P_DEFAULT) >= 0;
+  if (!model) {
+    for (const char* name : {"run", "model"})
+      if (H5Lexists(out.id, name, H5P_DEFAULT) > 0) H5Ldelete(out.id, name, H5P_DEFAULT);
+  }
+  int64_t kept = 0;
+  {
+    Handle g{f.group(out.id, "frames"), H5Gclose};
+    for (const std::string& name : link_names(f, group_, "list the frames"))
+      if (before(name, frames) && H5Ocopy(group_, name.c_str(), g.id, name.c_str(), H5P_DEFAULT, H5P_DEFAULT) >= 0)
+        ++kept;  // a frame that does not copy whole is left out, and counted missing
+  }
+  if (H5Fflush(out.id, H5F_SCOPE_GLOBAL) < 0) f.check(-1, "flush the rebuilt file");
+  H5Fclose(out.id);
+  out.id = -1;
+  // Atomically: a stop before the rename leaves the old file, rebuilt again
+  // on the next resume. The old handles close after it, onto the file
+  // replaced, so nothing HDF5 still holds for it can touch the new one.
+  replace_file_atomic(tmp, path_);
+  H5Gclose(group_);
+  H5Fclose(file_);
+  group_ = file_ = -1;
+  file_ = f.check(H5Fopen(path_.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), "open the rebuilt file");
+  group_ = f.check(H5Gopen2(file_, "/frames", H5P_DEFAULT), "open the rebuilt file's frames");
+  have_model_ = model;
+  frames_ = std::max<int64_t>(frames, 0);
   return kept;
 }
 

@@ -87,6 +87,9 @@ class Hdf5FrameWriter {
   bool failed_ = false;      // a write failed (a full disk): the handles are left open, see the destructor
   void write_frame_unchecked(const Model& model, const State& state, const ContactForces& contacts,
                              const std::string& stage_name);
+  // truncate's way past a frame HDF5 cannot unlink: the file copied without
+  // the frames from `frames` on, into "<path>.rebuild", put in its place.
+  int64_t rebuild(int64_t frames);
 };
 
 }  // namespace drumdem

@@ -542,6 +542,61 @@ TEST(Hdf5, FramesReopenWithTheirSizesAndAttributes) {
   H5Fclose(h);
 }
 
+// A run killed while HDF5 flushed a frame can leave the frame's link on
+// disk without its object header, which no H5Ldelete gets past. Resuming
+// from a checkpoint before that frame must still drop it and go on: the
+// file is rebuilt from what the checkpoint covers.
+TEST(Hdf5, ResumeDropsAFrameWhoseHeaderNeverReachedTheDisk) {
+  const fs::path file = scratch_dir() / "broken.h5";
+  Scene a = gas();
+  {
+    Hdf5FrameWriter w(file);
+    for (int k = 0; k < 4; ++k) {
+      w.write_frame(a.model, a.state);
+      advance(a.model, a.state, 100);
+    }
+  }
+  haddr_t header = HADDR_UNDEF;
+  {
+    const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    H5O_info_t info{};
+    ASSERT_GE(H5Oget_info_by_name2(f, "/frames/000003", &info, H5O_INFO_BASIC, H5P_DEFAULT), 0);
+    header = info.addr;
+    H5Fclose(f);
+  }
+  {  // Frame 3's object header as if never written.
+    std::fstream bytes(file, std::ios::in | std::ios::out | std::ios::binary);
+    bytes.seekp(static_cast<std::streamoff>(header));
+    const char zeros[64] = {};
+    bytes.write(zeros, sizeof zeros);
+  }
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // the broken frame's failures stay quiet
+  {
+    const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    EXPECT_LT(H5Ldelete(f, "/frames/000003", H5P_DEFAULT), 0) << "the damage did not reproduce the stuck link";
+    H5Fclose(f);
+  }
+  {
+    Hdf5FrameWriter w(file, true);
+    EXPECT_EQ(w.truncate(3), 3);  // frames 0-2 kept
+    EXPECT_EQ(w.frames(), 3);
+    w.write_frame(a.model, a.state);
+  }
+  EXPECT_FALSE(fs::exists(file.string() + ".rebuild"));
+  const hid_t h = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(h, 0);
+  EXPECT_EQ(frame_count(h), 4u);
+  const hsize_t n = a.state.particles.size();
+  for (const char* g : {"/frames/000000", "/frames/000001", "/frames/000002", "/frames/000003"})
+    EXPECT_EQ(dims(h, std::string(g) + "/position"), (std::vector<hsize_t>{n, 3})) << g;
+  EXPECT_EQ(group_attribute<int64_t>(h, "/frames/000001", "step", H5T_NATIVE_INT64), 100);
+  EXPECT_EQ(group_attribute<int64_t>(h, "/frames/000003", "step", H5T_NATIVE_INT64), a.state.step);
+  EXPECT_EQ(group_attribute<int64_t>(h, "/", "version", H5T_NATIVE_INT64), hdf5_frames_version);
+  EXPECT_GT(H5Lexists(h, "model", H5P_DEFAULT), 0);
+  EXPECT_GT(H5Lexists(h, "run", H5P_DEFAULT), 0);
+  H5Fclose(h);
+}
+
 TEST(Hdf5, UnwritableFileThrowsErrorNamingIt) {
   const fs::path file = scratch_dir() / "no_such_dir" / "run.h5";
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // keep the expected failure quiet
