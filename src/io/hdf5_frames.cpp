@@ -111,6 +111,12 @@ void push3(std::vector<double>& v, Vec3 a) {
   v.push_back(a.x); v.push_back(a.y); v.push_back(a.z);
 }
 
+// The root's attributes: what marks a drumdem frames file and its format.
+void write_root(const Out& f, hid_t file) {
+  f.string_attribute(file, "format", "drumdem-frames");
+  f.scalar_attribute<int64_t>(file, "version", hdf5_frames_version);
+}
+
 }  // namespace
 
 Hdf5FrameWriter::Hdf5FrameWriter(std::filesystem::path path, bool append) : path_(std::move(path)) {
@@ -145,8 +151,7 @@ Hdf5FrameWriter::Hdf5FrameWriter(std::filesystem::path path, bool append) : path
   }
   file_ = f.check(H5Fcreate(path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), "create the file");
   try {
-    f.string_attribute(file_, "format", "drumdem-frames");
-    f.scalar_attribute<int64_t>(file_, "version", hdf5_frames_version);
+    write_root(f, file_);
     group_ = f.group(file_, "frames");
     // On disk at once: a run killed inside its first frame leaves a file
     // that opens, with no frames, not one whose root was never written.
@@ -398,8 +403,7 @@ int64_t Hdf5FrameWriter::rebuild(int64_t frames) {
   Handle out{f.check(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
                      fmt::format("create {} to rebuild the file in", tmp.string()).c_str()),
              H5Fclose};
-  f.string_attribute(out.id, "format", "drumdem-frames");
-  f.scalar_attribute<int64_t>(out.id, "version", hdf5_frames_version);
+  write_root(f, out.id);
   // /run and /model, as written with the first frame; if they do not copy
   // whole, the next frame writes them again.
   bool model = H5Lexists(file_, "model", H5P_DEFAULT) > 0 && H5Lexists(file_, "run", H5P_DEFAULT) > 0;
