@@ -81,34 +81,35 @@ struct MdBatch {
 
   void add(const PairParams& p, ContactHistory& h, PairOutput& out, Vec3 n, Vec3 relative_velocity,
            double effective_mass, const NormalStep& ns) {
+    // Each value straight into its lane (a staging array cost the pair
+    // loop some 60 instructions a contact).
     const int k = count++;
-    const double v[fields] = {n.x,
-                              n.y,
-                              n.z,
-                              relative_velocity.x,
-                              relative_velocity.y,
-                              relative_velocity.z,
-                              effective_mass,
-                              ns.force,
-                              ns.increment,
-                              ns.pull_off,
-                              ns.contact_radius,
-                              p.effective_modulus,
-                              p.effective_shear_modulus,
-                              p.friction,
-                              p.damping_ratio,
-                              p.stiffness_ratio_sqrt,
-                              h.tangential[0],
-                              h.tangential[1],
-                              h.tangential[2],
-                              h.direction[0],
-                              h.direction[1],
-                              h.direction[2],
-                              h.turn_unload,
-                              h.turn_reload,
-                              static_cast<double>(h.path),
-                              static_cast<double>(h.sliding)};
-    for (int f = 0; f < fields; ++f) in[f][k] = v[f];
+    in[nx][k] = n.x;
+    in[ny][k] = n.y;
+    in[nz][k] = n.z;
+    in[vx][k] = relative_velocity.x;
+    in[vy][k] = relative_velocity.y;
+    in[vz][k] = relative_velocity.z;
+    in[mass][k] = effective_mass;
+    in[force][k] = ns.force;
+    in[increment][k] = ns.increment;
+    in[pull_off][k] = ns.pull_off;
+    in[radius][k] = ns.contact_radius;
+    in[modulus][k] = p.effective_modulus;
+    in[shear][k] = p.effective_shear_modulus;
+    in[friction][k] = p.friction;
+    in[damping][k] = p.damping_ratio;
+    in[ratio][k] = p.stiffness_ratio_sqrt;
+    in[Tx][k] = h.tangential[0];
+    in[Ty][k] = h.tangential[1];
+    in[Tz][k] = h.tangential[2];
+    in[ux][k] = h.direction[0];
+    in[uy][k] = h.direction[1];
+    in[uz][k] = h.direction[2];
+    in[turn_unload][k] = h.turn_unload;
+    in[turn_reload][k] = h.turn_reload;
+    in[path][k] = static_cast<double>(h.path);
+    in[sliding][k] = static_cast<double>(h.sliding);
     history[k] = &h;
     output[k] = &out;
   }
