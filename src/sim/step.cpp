@@ -345,10 +345,14 @@ void boundaries(const StepScene& k, const StepCoefficients& c, int64_t lo, int64
   Particles& p = k.p;
   for (int64_t i = lo; i < hi; ++i) {
     if (k.layer && p.fixed(i)) continue;  // part of the drum: its load is set by wall_layer_loads
+    const bool near_drum = k.drum && s.drum_slot[i] >= 0;  // sim/drum_slots.hpp
+    // Nothing to add: the sums stay as they are (adding zeros to them would
+    // change no bit, as a sum that starts at +0 is never -0).
+    if (k.n_walls == 0 && !near_drum) continue;
     Vec3 f, m;
     if (k.n_walls > 0 && !plane_wall_contacts(model, p, i, s.time, s.wall_history.data(), s.wall_active.data(), f, m))
       deep = std::min(deep, i);
-    if (k.drum && s.drum_slot[i] >= 0) {  // near the drum (sim/drum_slots.hpp)
+    if (near_drum) {
       const size_t h = k.drum_slot_count * static_cast<size_t>(s.drum_slot[i]);
       drum_contacts(model, *k.drum, c.drum_speed, s.drum_angle, p, i, k.dt, &s.drum_history[h], &s.drum_active[h], f, m,
                     s.drum_load[s.drum_slot[i]]);
