@@ -82,17 +82,24 @@ double drum_angle_increment(const SpeedSchedule& schedule, double t0, double t1)
 void drum_contacts(const Model& model, const Drum& drum, double drum_speed, double drum_angle, const Particles& p,
                    int64_t i, double dt, ContactHistory* h, uint8_t* active, Vec3& f, Vec3& torque, DrumLoad& load);
 
-// Centre outside the drum: radially beyond R, or (DrumEnds::caps) below z_min
-// or above z_min + length; a non-finite position counts as outside. An
-// escaped particle (B.2.1, thesis decision 15). (A 2D model has no caps: give
-// such a drum DrumEnds::periodic.)
-inline bool outside_drum(const Drum& drum, double x, double y, double z) {
+// The radius beyond which a centre has left the drum's cross-section. A
+// prism: beyond its corners' circle (a loose test; the facets hold the bed).
+inline double outside_drum_reach(const Drum& drum) {
+  return drum.facets > 0 ? drum.radius / std::cos(std::numbers::pi / drum.facets) : drum.radius;
+}
+// Centre outside the drum: radially beyond reach (outside_drum_reach, which
+// the step finds once), or (DrumEnds::caps) below z_min or above z_min +
+// length; a non-finite position counts as outside. An escaped particle
+// (B.2.1, thesis decision 15). (A 2D model has no caps: give such a drum
+// DrumEnds::periodic.)
+inline bool outside_drum(const Drum& drum, double reach, double x, double y, double z) {
   const double dx = x - drum.centre_x, dy = y - drum.centre_y;
-  // A prism: beyond its corners' circle (a loose test; the facets hold the bed).
-  const double reach = drum.facets > 0 ? drum.radius / std::cos(std::numbers::pi / drum.facets) : drum.radius;
   const bool radial = dx * dx + dy * dy > reach * reach;
   const bool axial = drum.ends == DrumEnds::caps && (z < drum.z_min || z > drum.z_min + drum.length);
   return radial || axial || !std::isfinite(x + y + z);
+}
+inline bool outside_drum(const Drum& drum, double x, double y, double z) {
+  return outside_drum(drum, outside_drum_reach(drum), x, y, z);
 }
 
 inline int drum_slot_order(const Model& model, const Drum& drum, int slot[max_drum_slots]) {

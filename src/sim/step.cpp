@@ -158,6 +158,7 @@ struct StepScene {
   size_t n_walls;
   const Drum* drum;  // null without a drum
   int64_t drum_slot_count;
+  double drum_reach;   // m: a centre beyond it has left the drum (outside_drum_reach)
   bool rolling;        // some pair resists rolling: without, the sums have no rolling code
   bool no_slip_lanes;  // some pair has the no-slip spring: the pair loop batches it too
   bool layer;          // the drum has a wall layer of fixed beads (boundary/wall_layer.hpp)
@@ -185,6 +186,7 @@ StepScene step_scene(const Model& model, State& s) {
       model.walls.size(),
       drum,
       drum ? drum_slots(*drum) : 0,
+      drum ? outside_drum_reach(*drum) : 0.0,
       has_rolling(model),
       has_lane_kernel(model, LaneKernel::no_slip),
       drum && drum->wall_layer.size() > 0,
@@ -400,7 +402,7 @@ void integrate(const StepScene& k, const StepCoefficients& c, int64_t lo, int64_
     const double mx = p.x[i] - L.x0[i], my = p.y[i] - L.y0[i], mz = p.z[i] - L.z0[i];
     const double move2 = mx * mx + my * my + mz * mz;
     if (!(move2 < 1e300) || !std::isfinite(wx + wy + wz) || step2 > p.radius[i] * p.radius[i] ||
-        (k.drum && outside_drum(*k.drum, p.x[i], p.y[i], p.z[i])))
+        (k.drum && outside_drum(*k.drum, k.drum_reach, p.x[i], p.y[i], p.z[i])))
       bad = std::min(bad, i);
     max_move2 = std::max(max_move2, move2);
   }
