@@ -127,6 +127,13 @@ struct PairLoop {
   double sep_x[kAhead] = {}, sep_y[kAhead] = {}, sep_z[kAhead] = {}, sep_d2[kAhead] = {};
   double sep_d[kAhead] = {}, sep_inv_d[kAhead] = {};
   bool fetch_partners = false;  // looking ahead, fetch the partners' values too (partners_out_of_cache)
+  // The model's pair table and its side, read once (Model::pair would find
+  // the side from the materials' vector for every slot).
+  const PairParams* pairs = model.pair_params.data();
+  size_t materials = model.materials.size();
+  const PairParams& pair(int32_t material_a, int32_t material_b) const {
+    return pairs[static_cast<size_t>(material_a) * materials + static_cast<size_t>(material_b)];
+  }
 };
 
 // The separation of a slot's pair, j - i folded to the nearest image, and
@@ -314,7 +321,6 @@ void finish_batch(PairLoop& loop) {
 template <bool Rolling, bool NoSlipLanes>
 [[gnu::always_inline]] inline void pair_slot(PairLoop& loop, const PairOwner& o, int64_t sl, const Separation& sep,
                                              std::vector<PairList::Pending>* pending) {
-  const Model& model = loop.model;
   Particles& p = loop.p;
   PairList& L = loop.L;
   const int32_t j = L.partner[sl];
@@ -331,7 +337,7 @@ template <bool Rolling, bool NoSlipLanes>
     // Apart. An open contact closes here unless its law holds it beyond
     // touching (adhesion), which the law then decides below.
     if (c == 0) return;
-    if (!model.pair(o.material, p.material[j]).beyond_contact) {
+    if (!loop.pair(o.material, p.material[j]).beyond_contact) {
       close_pair_contact(L, loop.thread, sl, between());
       return;
     }
@@ -354,7 +360,7 @@ template <bool Rolling, bool NoSlipLanes>
   geo.relative_velocity = o.velocity - p.velocity(j) + cross(ri * o.spin + rj * p.spin(j), nrm);
   geo.effective_radius = ri * rj / rsum;
   geo.effective_mass = o.mass * p.mass[j] / (o.mass + p.mass[j]);
-  const PairParams& pp = model.pair(o.material, p.material[j]);
+  const PairParams& pp = loop.pair(o.material, p.material[j]);
   if (Rolling && pp.laws.rolling != 0) {
     geo.relative_spin = o.spin - p.spin(j);
     geo.rolling_inertia = pair_rolling_inertia(o.mass, ri, p.inv_inertia[o.i], p.mass[j], rj, p.inv_inertia[j]);
