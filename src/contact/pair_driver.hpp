@@ -278,14 +278,19 @@ template <bool Rolling>
   p.set_force_torque(j, f, t);
 }
 
+// Lane k's contact, force o, into the sums (and kept for its partner in a
+// later block).
+template <bool Rolling>
+[[gnu::always_inline]] inline void sum_lane(PairLoop& loop, int k, const PairOutput& o) {
+  const PairLoop::Ends& e = loop.ends[k];
+  sum_pair_contact<Rolling>(loop.p, e.i, e.j, e.local, o);
+  if (!e.local) loop.L.keep_between(e.between, o);
+}
+
 // The batch's first `count` lanes into the sums, lane by lane (slot order).
 template <bool Rolling>
 [[gnu::always_inline]] inline void sum_batch(PairLoop& loop, int count) {
-  for (int k = 0; k < count; ++k) {
-    const PairLoop::Ends& e = loop.ends[k];
-    sum_pair_contact<Rolling>(loop.p, e.i, e.j, e.local, loop.local[k]);
-    if (!e.local) loop.L.keep_between(e.between, loop.local[k]);
-  }
+  for (int k = 0; k < count; ++k) sum_lane<Rolling>(loop, k, loop.local[k]);
 }
 
 // The contacts left in the batch, one lane at a time (the same bits), then
@@ -402,9 +407,17 @@ template <bool Rolling, bool NoSlipLanes>
                 batch.add(pp, h, out, nrm, geo.relative_velocity, geo.effective_mass, ns);
                 if (Rolling && pp.laws.rolling != 0) batch.add_rolling(pp, geo, h);  // in the same lanes
                 if (batch.count == kLanes) {
-                  md_contact_batch(batch, loop.dt);
-                  if constexpr (Rolling) rolling_contact_batch(batch, loop.dt);
-                  sum_batch<Rolling>(loop, kLanes);
+                  if constexpr (Rolling) {
+                    md_contact_batch(batch, loop.dt);
+                    rolling_contact_batch(batch, loop.dt);
+                    sum_batch<Rolling>(loop, kLanes);
+                  } else {
+                    // Each lane's force straight into the sums, in lane order
+                    // (sum_batch's order), not through its output.
+                    md_contact_batch(batch, loop.dt, [&loop](int lane, Vec3 force, Vec3 moment) {
+                      sum_lane<false>(loop, lane, PairOutput{force, moment, Vec3{}});
+                    });
+                  }
                   batch.count = 0;
                 }
               });

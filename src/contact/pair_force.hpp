@@ -210,23 +210,35 @@ template <class D, class Get>
   moment = moment_of(tangential, n);
 }
 
+// What a full batch does with lane k's force on body 1 and moment -n x T
+// (called lane by lane, in lane order, after the lane's history is stored):
+// by default, into the lane's output.
+struct IntoOutputs {
+  const MdBatch& b;
+  void operator()(int k, Vec3 force, Vec3 moment) const {
+    b.output[k]->force = force;
+    b.output[k]->moment = moment;
+  }
+};
+
 // A full batch of no-slip contacts, all lanes at once.
-inline void no_slip_contact_batch(const MdBatch& b, double dt) {
+template <class Sink>
+inline void no_slip_contact_batch(const MdBatch& b, double dt, Sink&& sink) {
   V3<Lanes> spring, force, moment;
   Lanes sliding;
   no_slip_batch_contacts<Lanes>([&](int f) { return b.in[f]; }, dt, spring, sliding, force, moment);
   for (int k = 0; k < kLanes; ++k) {
     store_no_slip(spring.x[k], spring.y[k], spring.z[k], sliding[k], *b.history[k]);
-    b.output[k]->force = {force.x[k], force.y[k], force.z[k]};
-    b.output[k]->moment = {moment.x[k], moment.y[k], moment.z[k]};
+    sink(k, Vec3{force.x[k], force.y[k], force.z[k]}, Vec3{moment.x[k], moment.y[k], moment.z[k]});
   }
 }
 
 // Evaluates a full batch, all lanes at once, into the contacts' histories
-// and outputs (the rolling lanes: rolling_contact_batch).
-inline void md_contact_batch(const MdBatch& b, double dt) {
+// and, through sink, their forces (the rolling lanes: rolling_contact_batch).
+template <class Sink>
+inline void md_contact_batch(const MdBatch& b, double dt, Sink&& sink) {
   if (b.kernel == LaneKernel::no_slip) {
-    no_slip_contact_batch(b, dt);
+    no_slip_contact_batch(b, dt, sink);
     return;
   }
   MdState<Lanes> md;
@@ -236,10 +248,10 @@ inline void md_contact_batch(const MdBatch& b, double dt) {
     store(MdState<double>{{md.T.x[k], md.T.y[k], md.T.z[k]}, {md.u.x[k], md.u.y[k], md.u.z[k]},
                           md.turn_unload[k], md.turn_reload[k], md.path[k], md.sliding[k]},
           *b.history[k]);
-    b.output[k]->force = {force.x[k], force.y[k], force.z[k]};
-    b.output[k]->moment = {moment.x[k], moment.y[k], moment.z[k]};
+    sink(k, Vec3{force.x[k], force.y[k], force.z[k]}, Vec3{moment.x[k], moment.y[k], moment.z[k]});
   }
 }
+inline void md_contact_batch(const MdBatch& b, double dt) { md_contact_batch(b, dt, IntoOutputs{b}); }
 
 // Lane k alone (a batch left short): the same bits as in a full batch.
 inline void md_contact_lane(const MdBatch& b, int k, double dt) {
