@@ -5,7 +5,7 @@ SANITIZE ?= build-sanitize
 JOBS     ?= $(shell nproc)
 DEMO_OUT ?= out/demo
 
-.PHONY: all deps build test demo sanitize sanitize-ci fuzz bench compare scale analysis-validation clean
+.PHONY: all deps build test demo sanitize sanitize-ci fuzz bench compare scale instructions analysis-validation clean
 
 all: build
 
@@ -68,6 +68,12 @@ compare: build
 # Rate, memory and rebuild time of a long drum from 5e4 to 4e6 spheres (bench/scale.sh).
 scale: build
 	DRUMDEM=$(BUILD)/drumdem bench/scale.sh
+
+# Instructions a particle-step of the step, by function and source line,
+# counted by callgrind in an AVX2 build (bench/instructions.sh): a figure
+# that does not move with the host, for comparing builds.
+instructions: deps
+	bench/instructions.sh
 
 # `drumdem analyze` on the quick rolling drum (one revolution) and the three
 # quick regime scenarios (docs/analysis.md, "Validation"); about 30 minutes.
