@@ -23,7 +23,7 @@ SPIN=${INSTR_SPIN:-100}
 BUILD=${INSTR_BUILD:-build-instr}
 OUT=${INSTR_OUT:-out/instructions}
 TOP=${INSTR_TOP:-25}
-ARGS=${INSTR_ARGS:-}
+read -r -a ARGS <<<"${INSTR_ARGS:-}"  # words, as `bench` options
 [[ "$STEPS" =~ ^[0-9]+$ && "$STEPS" -ge 3 ]] || { echo "instructions: INSTR_STEPS must be a whole number >= 3, not '$STEPS'" >&2; exit 1; }
 [[ "$SPIN" =~ ^[0-9]+$ ]] || { echo "instructions: INSTR_SPIN must be a whole number, not '$SPIN'" >&2; exit 1; }
 
@@ -40,13 +40,13 @@ mkdir -p "$OUT"
 count() {
   local steps=$1 file="$OUT/callgrind-$1.out"
   valgrind --tool=callgrind --callgrind-out-file="$file" \
-    "$BUILD/drumdem" bench --case "$CASE" --threads 1 --steps "$steps" --spin-steps "$SPIN" --json $ARGS \
+    "$BUILD/drumdem" bench --case "$CASE" --threads 1 --steps "$steps" --spin-steps "$SPIN" --json "${ARGS[@]}" \
     >"$OUT/bench-$steps.json" 2>"$OUT/valgrind-$steps.log"
   sed -n 's/^summary: *//p' "$file"
 }
 # The settled bed first, outside valgrind (cached), so that both counted
 # runs load it.
-"$BUILD/drumdem" bench --case "$CASE" --threads 1 --steps 1 --spin-steps 0 $ARGS >/dev/null
+"$BUILD/drumdem" bench --case "$CASE" --threads 1 --steps 1 --spin-steps 0 "${ARGS[@]}" >/dev/null
 short=$((STEPS / 3))
 a=$(count "$short")
 b=$(count "$STEPS")
