@@ -141,13 +141,18 @@ struct PairLoop {
 struct Separation {
   double dx, dy, dz, d2, d, inv_d;  // and d = |j - i|, 1/d
 };
-template <bool Distance = true>
+// Folds: bit a set where axis a may be periodic (fold() is the identity on
+// an open axis, d - 0 x 0: leaving it out changes no bit).
+template <bool Distance = true, int Folds = 7>
 [[gnu::always_inline]] inline Separation separation(const PeriodicImage& image, const Particles& p, double x, double y,
                                                     double z, int32_t j) {
   Separation s{};
-  s.dx = image.fold(0, p.x[j] - x);
-  s.dy = image.fold(1, p.y[j] - y);
-  s.dz = image.fold(2, p.z[j] - z);
+  s.dx = p.x[j] - x;
+  s.dy = p.y[j] - y;
+  s.dz = p.z[j] - z;
+  if constexpr ((Folds & 1) != 0) s.dx = image.fold(0, s.dx);
+  if constexpr ((Folds & 2) != 0) s.dy = image.fold(1, s.dy);
+  if constexpr ((Folds & 4) != 0) s.dz = image.fold(2, s.dz);
   s.d2 = s.dx * s.dx + s.dy * s.dy + s.dz * s.dz;
   if constexpr (Distance) {
     s.d = std::sqrt(s.d2);
@@ -223,7 +228,8 @@ inline bool partners_out_of_cache(const PairList& L) { return mean_partner_reach
 // The same operations as separation(), so the same bits.
 // FetchPartners: loop.fetch_partners, a loop of its own (a test inside
 // cost the slice 2.5 %).
-template <bool FetchPartners>
+// Folds: the box's periodic axes (separation()), for the common boxes.
+template <bool FetchPartners, int Folds>
 [[gnu::always_inline]] inline int kept_separations(PairLoop& loop, int64_t i, int64_t sl, int64_t end) {
   const PairList& L = loop.L;
   const Particles& p = loop.p;
@@ -237,7 +243,7 @@ template <bool FetchPartners>
     const int64_t ahead = slot_ahead(L, sl);
     fetch_entry_ahead(L, ahead);
     if constexpr (FetchPartners) fetch_partner_ahead(L, p, ahead);
-    const Separation s = separation<false>(loop.image, p, p.x[i], p.y[i], p.z[i], j);
+    const Separation s = separation<false, Folds>(loop.image, p, p.x[i], p.y[i], p.z[i], j);
     const double rsum = p.radius[i] + p.radius[j];
     loop.kept[k] = sl;
     loop.sep_x[k] = s.dx;
@@ -250,8 +256,16 @@ template <bool FetchPartners>
 }
 inline void separations_ahead(PairLoop& loop, int64_t i, int64_t sl, int64_t end) {
   loop.ahead_end = end;
-  const int k =
-      loop.fetch_partners ? kept_separations<true>(loop, i, sl, end) : kept_separations<false>(loop, i, sl, end);
+  // The loop without the folds of open axes, for a box periodic along z
+  // only (a drum's slice or a long drum) or along none.
+  const auto kept = [&]<bool FetchPartners>() {
+    switch (loop.image.folds()) {
+      case 0: return kept_separations<FetchPartners, 0>(loop, i, sl, end);
+      case 4: return kept_separations<FetchPartners, 4>(loop, i, sl, end);
+      default: return kept_separations<FetchPartners, 7>(loop, i, sl, end);
+    }
+  };
+  const int k = loop.fetch_partners ? kept.template operator()<true>() : kept.template operator()<false>();
   // The kept slots' distances in a loop of their own, which the compiler
   // evaluates kLanes at a time.
   for (int q = 0; q < k; ++q) {

@@ -81,8 +81,8 @@ struct MdBatch {
 
   void add(const PairParams& p, ContactHistory& h, PairOutput& out, Vec3 n, Vec3 relative_velocity,
            double effective_mass, const NormalStep& ns) {
-    // Each value straight into its lane (a staging array cost the pair
-    // loop some 60 instructions a contact).
+    // Each value straight into its lane: through an array on the stack it
+    // cost some 30 instructions a contact more (docs/performance.md).
     const int k = count++;
     in[nx][k] = n.x;
     in[ny][k] = n.y;
