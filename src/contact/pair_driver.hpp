@@ -141,8 +141,10 @@ struct PairLoop {
 struct Separation {
   double dx, dy, dz, d2, d, inv_d;  // and d = |j - i|, 1/d
 };
-// Folds: bit a set where axis a may be periodic (fold() is the identity on
-// an open axis, d - 0 x 0: leaving it out changes no bit).
+// Folds: bit a set where axis a may be periodic. On an open axis fold() is
+// d - 0 x 0, the identity but for the sign of a zero difference (-0 turns
+// +0), which squares away and adds nothing: leaving it out changes no
+// output bit.
 template <bool Distance = true, int Folds = 7>
 [[gnu::always_inline]] inline Separation separation(const PeriodicImage& image, const Particles& p, double x, double y,
                                                     double z, int32_t j) {
