@@ -32,8 +32,12 @@ inline NormalResult hertz_normal(double effective_modulus, double effective_radi
 // unloading (and reloading below delta*) is Hertzian about a flattened radius
 // R_p from the plastic overlap delta_p. docs/reference-formulas.md "Thornton (1997)".
 // History: max_overlap (delta*), max_force (F*).
-inline NormalResult thornton_normal(const PairParams& p, double effective_radius, double overlap,
-                                    ContactHistory& h) {
+// Inlined by force, with Thornton1997::step: the compiler called both out of
+// line from the pair loop that finds the separations ahead, whose contacts
+// then spilled and reloaded around the call (docs/performance.md, "Thornton's
+// step inlined").
+[[gnu::always_inline]] inline NormalResult thornton_normal(const PairParams& p, double effective_radius, double overlap,
+                                                           ContactHistory& h) {
   // delta_y = (pi p_y/(2E*))^2 R* and F_y = pi^3 p_y^3 R*^2/(6E*^2), their
   // pair constants derived once (derive_yield_constants).
   const double E = p.effective_modulus, R = effective_radius, py = p.yield_pressure;
@@ -48,7 +52,7 @@ inline NormalResult thornton_normal(const PairParams& p, double effective_radius
     h.max_force = past ? r.force : h.max_force;
     return r;
   }
-  if (overlap >= h.max_overlap) {          // loading (virgin or past the previous maximum)
+  if (overlap >= h.max_overlap) {  // loading (virgin or past the previous maximum)
     NormalResult r;
     if (overlap <= overlap_yield) {
       r = hertz_normal(E, R, overlap);
@@ -106,7 +110,7 @@ struct Thornton1997 {
   static constexpr LawInfo info{LawSlot::normal, "thornton",
                                 "Thornton (1997) elastic-perfectly-plastic, limiting pressure p_y", params, 24};
   // History: normal_force, max_overlap (delta*), max_force (F*).
-  static NormalStep step(const PairParams& p, const ContactGeometry& g, ContactHistory& h) {
+  [[gnu::always_inline]] static NormalStep step(const PairParams& p, const ContactGeometry& g, ContactHistory& h) {
     return finish_normal_step(thornton_normal(p, g.effective_radius, g.overlap, h), h);
   }
 };
@@ -142,7 +146,7 @@ inline double jkr_separation_overlap(double effective_modulus, double effective_
 // Two steps x <- (d + (2/3) x)^(1/4) keep it above and bring it close
 // (square roots only), then Newton falls monotonically onto the root.
 inline double jkr_root(double d) {
-  d = d > kJkrSeparation ? d : kJkrSeparation;  // no root below: the separation point
+  d = d > kJkrSeparation ? d : kJkrSeparation;                                 // no root below: the separation point
   double x = (d > 0.0 ? std::sqrt(std::sqrt(d)) : 0.0) + 0.87358046473629886;  // (2/3)^(1/3)
   x = std::sqrt(std::sqrt(d + (2.0 / 3.0) * x));
   x = std::sqrt(std::sqrt(d + (2.0 / 3.0) * x));
