@@ -79,8 +79,11 @@ struct MdBatch {
   // The tangential law's kernel of every lane.
   LaneKernel kernel = LaneKernel::mindlin_deresiewicz;
 
-  void add(const PairParams& p, ContactHistory& h, PairOutput& out, Vec3 n, Vec3 relative_velocity,
-           double effective_mass, const NormalStep& ns) {
+  // Both adds inlined by force: the compiler called them out of line from
+  // the loops with rolling code, the contact's geometry written to memory
+  // for the call (docs/performance.md, "Thornton's step inlined").
+  [[gnu::always_inline]] void add(const PairParams& p, ContactHistory& h, PairOutput& out, Vec3 n,
+                                  Vec3 relative_velocity, double effective_mass, const NormalStep& ns) {
     // Each value straight into its lane: through an array on the stack it
     // cost some 30 instructions a contact more (docs/performance.md).
     const int k = count++;
@@ -116,7 +119,7 @@ struct MdBatch {
 
   // The rolling law of the contact just added (p.laws.rolling != 0; g with
   // its relative spin and rolling inertia).
-  void add_rolling(const PairParams& p, const ContactGeometry& g, const ContactHistory& h) {
+  [[gnu::always_inline]] void add_rolling(const PairParams& p, const ContactGeometry& g, const ContactHistory& h) {
     const int k = count - 1;
     roll[spin_x][k] = g.relative_spin.x;
     roll[spin_y][k] = g.relative_spin.y;
@@ -158,11 +161,14 @@ inline bool has_lane_kernel(const Model& model, LaneKernel kernel) {
 // (D = double, at(f) = in[f][k]). Updates md and gives the total force on
 // body 1 and the moment -n x T_total.
 template <class D, class Get>
-[[gnu::always_inline]] inline void md_batch_contacts(Get at, double dt, MdState<D>& md, V3<D>& force,
-                                                     V3<D>& moment) {
+[[gnu::always_inline]] inline void md_batch_contacts(Get at, double dt, MdState<D>& md, V3<D>& force, V3<D>& moment) {
   using F = MdBatch::Field;
-  md = {{at(F::Tx), at(F::Ty), at(F::Tz)}, {at(F::ux), at(F::uy), at(F::uz)}, at(F::turn_unload),
-        at(F::turn_reload), at(F::path), at(F::sliding)};
+  md = {{at(F::Tx), at(F::Ty), at(F::Tz)},
+        {at(F::ux), at(F::uy), at(F::uz)},
+        at(F::turn_unload),
+        at(F::turn_reload),
+        at(F::path),
+        at(F::sliding)};
   const V3<D> n{at(F::nx), at(F::ny), at(F::nz)};
   V3<D> tangential;
   D normal_total;
@@ -245,8 +251,12 @@ inline void md_contact_batch(const MdBatch& b, double dt, Sink&& sink) {
   V3<Lanes> force, moment;
   md_batch_contacts<Lanes>([&](int f) { return b.in[f]; }, dt, md, force, moment);
   for (int k = 0; k < kLanes; ++k) {
-    store(MdState<double>{{md.T.x[k], md.T.y[k], md.T.z[k]}, {md.u.x[k], md.u.y[k], md.u.z[k]},
-                          md.turn_unload[k], md.turn_reload[k], md.path[k], md.sliding[k]},
+    store(MdState<double>{{md.T.x[k], md.T.y[k], md.T.z[k]},
+                          {md.u.x[k], md.u.y[k], md.u.z[k]},
+                          md.turn_unload[k],
+                          md.turn_reload[k],
+                          md.path[k],
+                          md.sliding[k]},
           *b.history[k]);
     sink(k, Vec3{force.x[k], force.y[k], force.z[k]}, Vec3{moment.x[k], moment.y[k], moment.z[k]});
   }

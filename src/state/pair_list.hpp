@@ -178,7 +178,7 @@ struct PairList {
   PairOutput between_at(int64_t q) const {
     return {between_output[q].force, between_output[q].moment, rolling ? between_rolling[q] : Vec3{}};
   }
-  void keep_between(int64_t q, const PairOutput& o) {
+  [[gnu::always_inline]] void keep_between(int64_t q, const PairOutput& o) {
     between_output[q] = {o.force, o.moment};
     if (rolling) between_rolling[q] = o.rolling;
   }
