@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <numbers>
 
+#include "core/lanes.hpp"
 #include "core/vec3.hpp"
 #include "model/drum.hpp"
 #include "model/model.hpp"
@@ -92,11 +93,15 @@ inline double outside_drum_reach(const Drum& drum) {
 // length; a non-finite position counts as outside. An escaped particle
 // (B.2.1, thesis decision 15). (A 2D model has no caps: give such a drum
 // DrumEnds::periodic.)
-inline bool outside_drum(const Drum& drum, double reach, double x, double y, double z) {
-  const double dx = x - drum.centre_x, dy = y - drum.centre_y;
-  const bool radial = dx * dx + dy * dy > reach * reach;
-  const bool axial = drum.ends == DrumEnds::caps && (z < drum.z_min || z > drum.z_min + drum.length);
-  return radial || axial || !std::isfinite(x + y + z);
+// D = double, or Lanes for kLanes particles at once (the step's integrate):
+// then a mask.
+template <class D>
+[[gnu::always_inline]] inline auto outside_drum(const Drum& drum, double reach, D x, D y, D z) {
+  const D dx = x - drum.centre_x, dy = y - drum.centre_y;
+  const auto radial = dx * dx + dy * dy > reach * reach;
+  const auto not_finite = lane_not(lane_finite(x + y + z));
+  if (drum.ends != DrumEnds::caps) return radial | not_finite;
+  return radial | (z < drum.z_min) | (z > drum.z_min + drum.length) | not_finite;
 }
 inline bool outside_drum(const Drum& drum, double x, double y, double z) {
   return outside_drum(drum, outside_drum_reach(drum), x, y, z);

@@ -10,6 +10,8 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
+#include <type_traits>
 
 #include "core/fast_math.hpp"
 
@@ -64,6 +66,39 @@ inline LaneBits low_words_times(LaneBits a, int64_t b) {
 }
 #endif
 
+// kLanes consecutive values of an array (any alignment), and back; for
+// D = double, one value. Floats are widened exactly.
+using FloatLanes = float __attribute__((vector_size(4 * kLanes)));
+template <class D>
+[[gnu::always_inline]] inline D load_lanes(const double* a) {
+  D v;
+  std::memcpy(&v, a, sizeof v);
+  return v;
+}
+template <class D>
+[[gnu::always_inline]] inline D load_lanes(const float* a) {
+  if constexpr (std::is_same_v<D, double>) {
+    return static_cast<double>(*a);
+  } else {
+    FloatLanes v;
+    std::memcpy(&v, a, sizeof v);
+    return __builtin_convertvector(v, Lanes);
+  }
+}
+template <class D>
+[[gnu::always_inline]] inline void store_lanes(double* a, D v) {
+  std::memcpy(a, &v, sizeof v);
+}
+// Not c, for a comparison of either number type.
+inline bool lane_not(bool c) { return !c; }
+inline LaneMask lane_not(LaneMask c) { return ~c; }
+// Whether x is finite (not infinite, not NaN), as a comparison both number
+// types have: x - x is 0 for a finite x and NaN otherwise.
+template <class D>
+[[gnu::always_inline]] inline auto lane_finite(D x) {
+  return x - x == 0.0;
+}
+
 template <class D>
 inline D lanes_of(double v) {
   return D{} + v;  // v in every lane
@@ -99,11 +134,24 @@ template <class D>
 struct V3 {
   D x, y, z;
 };
-template <class D> inline V3<D> operator+(V3<D> a, V3<D> b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-template <class D> inline V3<D> operator-(V3<D> a, V3<D> b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-template <class D> inline V3<D> operator*(D s, V3<D> a) { return {s * a.x, s * a.y, s * a.z}; }
-template <class D> inline D dot(V3<D> a, V3<D> b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-template <class D, class M> inline V3<D> select(M c, V3<D> a, V3<D> b) {
+template <class D>
+inline V3<D> operator+(V3<D> a, V3<D> b) {
+  return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+template <class D>
+inline V3<D> operator-(V3<D> a, V3<D> b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+template <class D>
+inline V3<D> operator*(D s, V3<D> a) {
+  return {s * a.x, s * a.y, s * a.z};
+}
+template <class D>
+inline D dot(V3<D> a, V3<D> b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+template <class D, class M>
+inline V3<D> select(M c, V3<D> a, V3<D> b) {
   return {select(c, a.x, b.x), select(c, a.y, b.y), select(c, a.z, b.z)};
 }
 

@@ -346,7 +346,7 @@ void boundaries(const StepScene& k, const StepCoefficients& c, int64_t lo, int64
   State& s = k.s;
   Particles& p = k.p;
   for (int64_t i = lo; i < hi; ++i) {
-    if (k.layer && p.fixed(i)) continue;  // part of the drum: its load is set by wall_layer_loads
+    if (k.layer && p.fixed(i)) continue;                   // part of the drum: its load is set by wall_layer_loads
     const bool near_drum = k.drum && s.drum_slot[i] >= 0;  // sim/drum_slots.hpp
     // Nothing to add: the sums stay as they are (adding zeros to them would
     // change no bit, as a sum that starts at +0 is never -0).
@@ -363,48 +363,73 @@ void boundaries(const StepScene& k, const StepCoefficients& c, int64_t lo, int64
   }
 }
 
+// Particle i's update, or that of particles [i, i + kLanes) for D = Lanes:
+// the same operations in the same order either way, so the same bits. It
+// returns where the update went bad; max_move2 gets the squared moves.
+template <class D>
+[[gnu::always_inline]] inline auto integrate_at(const StepScene& k, const StepCoefficients& c, int64_t i,
+                                                D& max_move2) {
+  Particles& p = k.p;
+  const PairList& L = k.L;
+  const Vec3 g = k.gravity;
+  const double dt = k.dt, keep = c.keep, dt_eff = c.dt_eff;
+  const D im = load_lanes<D>(&p.inv_mass[i]), ii = load_lanes<D>(&p.inv_inertia[i]);
+  D vx = keep * load_lanes<D>(&p.vx[i]) + dt_eff * (load_lanes<D>(&p.fx[i]) * im + g.x);
+  D vy = keep * load_lanes<D>(&p.vy[i]) + dt_eff * (load_lanes<D>(&p.fy[i]) * im + g.y);
+  D vz = keep * load_lanes<D>(&p.vz[i]) + dt_eff * (load_lanes<D>(&p.fz[i]) * im + g.z);
+  D wx = keep * load_lanes<D>(&p.wx[i]) + dt_eff * load_lanes<D>(&p.tx[i]) * ii;
+  D wy = keep * load_lanes<D>(&p.wy[i]) + dt_eff * load_lanes<D>(&p.ty[i]) * ii;
+  D wz = keep * load_lanes<D>(&p.wz[i]) + dt_eff * load_lanes<D>(&p.tz[i]) * ii;
+  if (k.planar) {
+    vz = D{};
+    wx = D{};
+    wy = D{};
+  }
+  store_lanes(&p.vx[i], vx);
+  store_lanes(&p.vy[i], vy);
+  store_lanes(&p.vz[i], vz);
+  store_lanes(&p.wx[i], wx);
+  store_lanes(&p.wy[i], wy);
+  store_lanes(&p.wz[i], wz);
+  const D x = load_lanes<D>(&p.x[i]) + vx * dt, y = load_lanes<D>(&p.y[i]) + vy * dt,
+          z = load_lanes<D>(&p.z[i]) + vz * dt;
+  store_lanes(&p.x[i], x);
+  store_lanes(&p.y[i], y);
+  store_lanes(&p.z[i], z);
+  const D step2 = (vx * vx + vy * vy + vz * vz) * dt * dt;
+  const D mx = x - load_lanes<D>(&L.x0[i]), my = y - load_lanes<D>(&L.y0[i]), mz = z - load_lanes<D>(&L.z0[i]);
+  const D move2 = mx * mx + my * my + mz * mz;
+  const D r = load_lanes<D>(&p.radius[i]);
+  auto bad = lane_not(move2 < 1e300) | lane_not(lane_finite(wx + wy + wz)) | (step2 > r * r);
+  if (k.drum) bad = bad | outside_drum(*k.drum, k.drum_reach, x, y, z);
+  max_move2 = select(max_move2 < move2, move2, max_move2);  // std::max(max_move2, move2)
+  return bad;
+}
+
 // Integrate, particles [lo, hi): the semi-implicit update (A.34, A.36-A.38)
 // v' = keep v + dt_eff (F/m + g), omega' = keep omega + dt_eff T/I, then
 // x' = x + v' dt; in 2D z, omega_x and omega_y stay zero. A wall bead is
 // moved with the drum after the step (advance_clock). `max_move2` gets the
 // largest squared move since the list was built (the staleness test);
 // `bad` a particle whose update is not finite, jumps more than its radius
-// in one step or leaves the drum (reported by check_step).
+// in one step or leaves the drum (reported by check_step). kLanes particles
+// at a time where no wall bead can be among them, then one at a time.
 void integrate(const StepScene& k, const StepCoefficients& c, int64_t lo, int64_t hi, int64_t& bad, double& max_move2) {
-  Particles& p = k.p;
-  const PairList& L = k.L;
-  const Vec3 g = k.gravity;
-  const double dt = k.dt, keep = c.keep, dt_eff = c.dt_eff;
-  for (int64_t i = lo; i < hi; ++i) {
-    const double im = p.inv_mass[i], ii = p.inv_inertia[i];
-    if (k.layer && im == 0.0) continue;  // a wall bead: moved with the drum after the step
-    double vx = keep * p.vx[i] + dt_eff * (p.fx[i] * im + g.x);
-    double vy = keep * p.vy[i] + dt_eff * (p.fy[i] * im + g.y);
-    double vz = keep * p.vz[i] + dt_eff * (p.fz[i] * im + g.z);
-    double wx = keep * p.wx[i] + dt_eff * p.tx[i] * ii;
-    double wy = keep * p.wy[i] + dt_eff * p.ty[i] * ii;
-    double wz = keep * p.wz[i] + dt_eff * p.tz[i] * ii;
-    if (k.planar) {
-      vz = 0.0;
-      wx = 0.0;
-      wy = 0.0;
+  int64_t i = lo;
+  if (!k.layer) {
+    Lanes moves = lanes_of<Lanes>(max_move2);
+    for (; i + kLanes <= hi; i += kLanes) {
+      const LaneMask went_bad = integrate_at<Lanes>(k, c, i, moves);
+      if (any_of(went_bad)) [[unlikely]] {
+        for (int l = 0; l < kLanes; ++l)
+          if (went_bad[l]) bad = std::min(bad, i + l);
+      }
     }
-    p.vx[i] = vx;
-    p.vy[i] = vy;
-    p.vz[i] = vz;
-    p.wx[i] = wx;
-    p.wy[i] = wy;
-    p.wz[i] = wz;
-    p.x[i] += vx * dt;
-    p.y[i] += vy * dt;
-    p.z[i] += vz * dt;
-    const double step2 = (vx * vx + vy * vy + vz * vz) * dt * dt;
-    const double mx = p.x[i] - L.x0[i], my = p.y[i] - L.y0[i], mz = p.z[i] - L.z0[i];
-    const double move2 = mx * mx + my * my + mz * mz;
-    if (!(move2 < 1e300) || !std::isfinite(wx + wy + wz) || step2 > p.radius[i] * p.radius[i] ||
-        (k.drum && outside_drum(*k.drum, k.drum_reach, p.x[i], p.y[i], p.z[i])))
-      bad = std::min(bad, i);
-    max_move2 = std::max(max_move2, move2);
+    for (int l = 0; l < kLanes; ++l) max_move2 = std::max(max_move2, moves[l]);
+  }
+  for (; i < hi; ++i) {
+    if (k.layer && k.p.inv_mass[i] == 0.0) continue;  // a wall bead: moved with the drum after the step
+    if (integrate_at<double>(k, c, i, max_move2)) bad = std::min(bad, i);
   }
 }
 

@@ -15,10 +15,9 @@
 namespace drumdem {
 namespace {
 
-// Particle 1 of three sits 5 mm inside the wall of a 2D drum (R = 0.075 m,
-// axis at the origin) moving outward at 10 m/s; the step is 1 ms (the
-// critical step is 67 us), so after one step it is 5 mm beyond the wall.
-std::string escape_scenario() {
+// A 2D drum (R = 0.075 m, axis at the origin), a step of 1 ms (the critical
+// step is 67 us), and the particles given.
+std::string escape_scenario_with(const std::string& particles) {
   return R"(
 [simulation]
 dimension = 2
@@ -43,27 +42,25 @@ radius = 0.075
 centre = [0.0, 0.0]
 material = "glass"
 
-[[particle]]
-position = [0.0, -0.07, 0.0]
-radius = 0.002
-material = "glass"
-
-[[particle]]
-position = [0.07, 0.0, 0.0]
-velocity = [10.0, 0.0, 0.0]
-radius = 0.002
-material = "glass"
-
-[[particle]]
-position = [-0.03, 0.0, 0.0]
-radius = 0.002
-material = "glass"
-
 [[stage]]
 name = "run"
 duration = 0.01
 drum_speed = 2.0
-)";
+)" + particles;
+}
+
+std::string particle_block(double x, double y, double vx = 0.0, double vy = 0.0) {
+  return fmt::format(
+      "\n[[particle]]\nposition = [{}, {}, 0.0]\nvelocity = [{}, {}, 0.0]\nradius = 0.002\n"
+      "material = \"glass\"\n",
+      x, y, vx, vy);
+}
+
+// Particle 1 of three sits 5 mm inside the wall moving outward at 10 m/s, so
+// after one step it is 5 mm beyond the wall.
+std::string escape_scenario() {
+  return escape_scenario_with(particle_block(0.0, -0.07) + particle_block(0.07, 0.0, 10.0) +
+                              particle_block(-0.03, 0.0));
 }
 
 TEST(DrumEscape, FastParticleStopsTheRunNamingParticlePositionAndStep) {
@@ -94,6 +91,42 @@ TEST(DrumEscape, FastParticleStopsTheRunNamingParticlePositionAndStep) {
   // The state is left where the error was found (for a post-mortem): step 1.
   EXPECT_EQ(sc.state.step, 1);
   EXPECT_DOUBLE_EQ(sc.state.particles.x[1], x);
+}
+
+// Twenty particles, so that the step updates them several at a time in
+// vector lanes (sim/step.cpp, integrate): particles 11 and 13 leave the drum
+// in the same lanes and 18 after them; the run names the first, 11, and a
+// particle beside them in its lanes moves as one alone would.
+TEST(DrumEscape, TheFirstOfSeveralEscapesInOneStepIsNamed) {
+  std::string particles;
+  for (int k = 0; k < 20; ++k) {
+    if (k == 11)
+      particles += particle_block(0.0, 0.07, 0.0, 10.0);
+    else if (k == 13)
+      particles += particle_block(0.07, 0.0, 10.0, 0.0);
+    else if (k == 18)
+      particles += particle_block(-0.07, 0.0, -10.0, 0.0);
+    else
+      particles += particle_block(-0.05 + 0.01 * (k % 10), -0.02 + 0.02 * (k / 10), 0.5, 0.0);
+  }
+  Scenario sc = parse_scenario(escape_scenario_with(particles), "escapes.toml");
+  ASSERT_EQ(sc.state.particles.size(), 20u);
+  std::string message;
+  try {
+    test::run_stages(sc, 1, [](size_t, const Model&, const State&) {});
+    FAIL() << "the run went on with particles outside the drum";
+  } catch (const Error& e) {
+    message = e.what();
+  }
+  EXPECT_NE(message.find("particle 11 "), std::string::npos) << message;
+  EXPECT_NE(message.find("at step 1 "), std::string::npos) << message;
+  // Particle 12, between the two in the lanes, to the bit: v = v0 + dt_eff g
+  // (dt_eff = 1/(1/dt) without global damping, A.34), x = x0 + v dt.
+  const double dt = 1e-3, dt_eff = 1.0 / (1.0 / dt), vy = dt_eff * -9.81;
+  EXPECT_EQ(sc.state.particles.vx[12], 0.5);
+  EXPECT_EQ(sc.state.particles.vy[12], vy);
+  EXPECT_EQ(sc.state.particles.x[12], (-0.05 + 0.01 * 2) + 0.5 * dt);
+  EXPECT_EQ(sc.state.particles.y[12], (-0.02 + 0.02 * 1) + vy * dt);
 }
 
 // The same through the runner (what `drumdem run` calls): the Error reaches
