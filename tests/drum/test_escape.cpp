@@ -63,18 +63,23 @@ std::string escape_scenario() {
                               particle_block(-0.03, 0.0));
 }
 
+// The error that stops the run in its first step, or "" if it goes on.
+std::string first_step_error(Scenario& sc) {
+  try {
+    test::run_stages(sc, 1, [](size_t, const Model&, const State&) {});
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
 TEST(DrumEscape, FastParticleStopsTheRunNamingParticlePositionAndStep) {
   Scenario sc = parse_scenario(escape_scenario(), "escape.toml");
   ASSERT_EQ(sc.state.particles.size(), 3u);
   ASSERT_DOUBLE_EQ(sc.model().time_step, 1e-3);
   ASSERT_GT(sc.model().time_step, 10.0 * sc.critical_time_step);  // critical: 67 us
-  std::string message;
-  try {
-    test::run_stages(sc, 1, [](size_t, const Model&, const State&) {});
-    FAIL() << "the run went on with a particle outside the drum";
-  } catch (const Error& e) {
-    message = e.what();
-  }
+  const std::string message = first_step_error(sc);
+  ASSERT_FALSE(message.empty()) << "the run went on with a particle outside the drum";
   std::printf("escape: %s\n", message.c_str());
   // Step 1: no contact at the start, so v = (10, -9.81e-3) m/s and x = x0 + v dt
   // (semi-implicit Euler, A.34-A.38).
@@ -111,13 +116,8 @@ TEST(DrumEscape, TheFirstOfSeveralEscapesInOneStepIsNamed) {
   }
   Scenario sc = parse_scenario(escape_scenario_with(particles), "escapes.toml");
   ASSERT_EQ(sc.state.particles.size(), 20u);
-  std::string message;
-  try {
-    test::run_stages(sc, 1, [](size_t, const Model&, const State&) {});
-    FAIL() << "the run went on with particles outside the drum";
-  } catch (const Error& e) {
-    message = e.what();
-  }
+  const std::string message = first_step_error(sc);
+  ASSERT_FALSE(message.empty()) << "the run went on with a particle outside the drum";
   EXPECT_NE(message.find("particle 11 "), std::string::npos) << message;
   EXPECT_NE(message.find("at step 1 "), std::string::npos) << message;
   // Particle 12, between the two in the lanes, to the bit: v = v0 + dt_eff g
