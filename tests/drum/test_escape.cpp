@@ -100,8 +100,8 @@ TEST(DrumEscape, FastParticleStopsTheRunNamingParticlePositionAndStep) {
 
 // Twenty particles, so that the step updates them several at a time in
 // vector lanes (sim/step.cpp, integrate): particles 11 and 13 leave the drum
-// in the same lanes and 18 after them; the run names the first, 11, and a
-// particle beside them in its lanes moves as one alone would.
+// in the same lanes (of four or eight) and 18 after them; the run names the
+// first, 11, and a particle beside them in its lanes moves as one alone would.
 TEST(DrumEscape, TheFirstOfSeveralEscapesInOneStepIsNamed) {
   std::string particles;
   for (int k = 0; k < 20; ++k) {
