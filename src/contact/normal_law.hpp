@@ -34,8 +34,8 @@ inline NormalResult hertz_normal(double effective_modulus, double effective_radi
 // History: max_overlap (delta*), max_force (F*).
 // Inlined by force, with Thornton1997::step: the compiler called both out of
 // line from the pair loop that finds the separations ahead, whose contacts
-// then spilled and reloaded around the call (docs/performance.md, "Thornton's
-// step inlined").
+// then spilled and reloaded around the call (docs/performance.md, "The
+// motion update in lanes, and calls the compiler left out of line").
 [[gnu::always_inline]] inline NormalResult thornton_normal(const PairParams& p, double effective_radius, double overlap,
                                                            ContactHistory& h) {
   // delta_y = (pi p_y/(2E*))^2 R* and F_y = pi^3 p_y^3 R*^2/(6E*^2), their

@@ -81,7 +81,8 @@ struct MdBatch {
 
   // Both adds inlined by force: the compiler called them out of line from
   // the loops with rolling code, the contact's geometry written to memory
-  // for the call (docs/performance.md, "Thornton's step inlined").
+  // for the call (docs/performance.md, "The motion update in lanes, and
+  // calls the compiler left out of line").
   [[gnu::always_inline]] void add(const PairParams& p, ContactHistory& h, PairOutput& out, Vec3 n,
                                   Vec3 relative_velocity, double effective_mass, const NormalStep& ns) {
     // Each value straight into its lane: through an array on the stack it
